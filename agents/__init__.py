@@ -1,0 +1,1 @@
+"""Controllers: DDPG policy, artificial potential field, path tracking, their fusion, baselines."""

@@ -1,0 +1,134 @@
+"""The ``cosim`` command line: run one episode, train the policy, run batches, rebuild reports.
+
+Bad input (a scenario, suite, track or checkpoint that is wrong) prints one line naming the file, the field
+and the reason, and exits with status 2 without a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import pandas as pd
+
+EXIT_BAD_INPUT = 2
+
+
+def _bad_input_types() -> tuple[type[BaseException], ...]:
+    from agents.ddpg import CheckpointError
+    from cosim.scenario import ScenarioError
+    from cosim.tracks import TrackError
+
+    types: list[type[BaseException]] = [ScenarioError, TrackError, CheckpointError, KeyError, FileNotFoundError]
+    try:
+        from cosim.suites import SuiteError
+
+        types.append(SuiteError)
+    except ImportError:
+        pass
+    return tuple(types)
+
+
+def _print_summary(summary: dict[str, object]) -> None:
+    df = pd.DataFrame([summary]).T
+    df.columns = ["value"]
+    with pd.option_context("display.max_rows", 200, "display.float_format", "{:.3f}".format):
+        print(df.to_string())
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from cosim.runner import run_episode
+
+    res = run_episode(
+        args.scenario, args.controller, seed=args.seed, out=args.out, backend=args.backend, gui=args.gui,
+        duration_s=args.duration, policy_path=args.policy,
+    )
+    _print_summary(res.summary)
+    if args.out:
+        print(f"wrote {Path(args.out) / 'trace.parquet'} and {Path(args.out) / 'summary.parquet'}")
+    return 0 if res.summary["status"] != "error" else 1
+
+
+def cmd_scenarios(args: argparse.Namespace) -> int:
+    from cosim.scenario import SCENARIO_DIR, load_scenario
+
+    for path in sorted(SCENARIO_DIR.glob("*.toml")):
+        scn = load_scenario(path)
+        print(f"{scn.name:34s} {scn.track:11s} {scn.duration_s:6.0f} s  {scn.description}")
+    return 0
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from cosim.scenario import check_against_track, load_scenario
+    from cosim.dynamics import VehicleParams
+    from cosim.tracks import load_track
+
+    for name in args.scenarios:
+        scn = load_scenario(name)
+        track = load_track(scn.track, scn.loop_edges)
+        p = VehicleParams(**scn.ego.vehicle)
+        check_against_track(scn, track, p.length, p.width)
+        print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {track.lanes} lanes)")
+    return 0
+
+
+def _add_run(sub: argparse._SubParsersAction) -> None:
+    from agents.registry import controller_names
+
+    p = sub.add_parser("run", help="drive one episode and write trace.parquet and summary.parquet")
+    p.add_argument("scenario", help="scenario name (sumo_scenarios/scenarios/NAME.toml) or a .toml path")
+    p.add_argument("--controller", default="fusion", help=f"one of: {', '.join(controller_names())}")
+    p.add_argument("--seed", type=int, default=None, help="SUMO and traffic seed (default: the scenario's)")
+    p.add_argument("--out", type=Path, default=None, help="output folder")
+    p.add_argument("--duration", type=float, default=None, help="override the scenario's duration [s]")
+    p.add_argument("--policy", default=None, help="DDPG checkpoint (default: the shipped policy)")
+    p.add_argument("--backend", choices=["libsumo", "traci"], default="libsumo")
+    p.add_argument("--gui", action="store_true", help="watch in sumo-gui (through TraCI)")
+    p.set_defaults(func=cmd_run)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="cosim", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    _add_run(sub)
+    p = sub.add_parser("scenarios", help="list the bundled scenarios")
+    p.set_defaults(func=cmd_scenarios)
+    p = sub.add_parser("check", help="validate scenario files against their tracks")
+    p.add_argument("scenarios", nargs="+")
+    p.set_defaults(func=cmd_check)
+    for register in _EXTRA_COMMANDS:
+        register(sub)
+    return parser
+
+
+_EXTRA_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = []
+
+
+def _load_extra_commands() -> None:
+    for mod in ("cosim.train_cli", "cosim.batch_cli"):
+        try:
+            m = __import__(mod, fromlist=["register"])
+        except ImportError:
+            continue
+        _EXTRA_COMMANDS.append(m.register)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    _load_extra_commands()
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except _bad_input_types() as exc:
+        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
+        print(f"cosim: error: {msg}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("cosim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,140 @@
+"""The episode runner: one scenario, one controller, one seed -> a per-step trace and a one-row summary.
+
+Every controller goes through :func:`run_episode` (the same world, the same monitor). The trace keeps each
+controller's named components (e.g. ``delta_l``, ``tau_f``) so a user can see which term drove each action.
+Results are written atomically (``trace.parquet`` and ``summary.parquet`` in the output folder).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from agents.registry import ControllerContext, make_controller
+from cosim.metrics import summarize
+from cosim.scenario import Scenario, load_scenario
+from cosim.session import SumoError
+from cosim.tracks import load_track
+from cosim.world import Snapshot, World
+
+LOST_TRACK_POS = 3.0  # |trackPos| beyond which the ego is lost (far off the road) and the run ends [-]
+BACKWARDS_S = 3.0  # facing backwards this long ends the run [s]
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """What one run gives: the per-step trace and the summary row (a dict of the summary columns)."""
+
+    trace: pd.DataFrame
+    summary: dict[str, object]
+    collisions: pd.DataFrame
+
+
+def _row(snap: Snapshot, components: dict[str, float]) -> dict[str, object]:
+    st, c = snap.ego, snap.contact
+    row: dict[str, object] = {
+        "time": snap.time, "x": st.x, "y": st.y, "yaw": st.yaw, "speed": st.speed, "vx": st.vx, "vy": st.vy,
+        "s": snap.proj.s, "e": snap.proj.e, "heading_error": snap.proj.heading_error,
+        "track_pos": snap.sensors.track_pos, "progress_m": snap.progress_m, "laps": snap.laps,
+        "steer": snap.steer, "accel": snap.accel, "gear": st.gear, "rpm": st.rpm,
+        "nearest_gap_m": c.nearest_gap_m, "nearest_id": c.nearest_id,
+        "ttc_s": c.ttc_s if math.isfinite(c.ttc_s) else 1e9,
+        "n_neighbours": len(snap.neighbours), "contact": ",".join(c.partners),
+        "collision": snap.new_collision, "offroad": snap.offroad, "invalid_input": snap.invalid_input,
+        "events": ";".join(snap.fired_events),
+    }
+    row.update(components)
+    return row
+
+
+def write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
+    """Write a DataFrame to Parquet via a temporary file and ``os.replace`` (no half-written files)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        df.to_parquet(tmp, index=False)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def controller_context(scn: Scenario, policy_path: str | None = None) -> ControllerContext:
+    """What a controller is told of the scenario: the track's speed limit and the cruise speed [m/s]."""
+    tr = load_track(scn.track, scn.loop_edges)
+    target = scn.ego.target_speed_mps or 0.8 * tr.speed_limit
+    return ControllerContext(tr.speed_limit, target, scn.step_length_s, policy_path)
+
+
+def run_episode(
+    scenario: Scenario | str | Path,
+    controller: str,
+    seed: int | None = None,
+    out: Path | str | None = None,
+    *,
+    backend: str = "libsumo",
+    gui: bool = False,
+    duration_s: float | None = None,
+    policy_path: str | None = None,
+) -> EpisodeResult:
+    """Drive one episode to its time limit (or until the ego is lost) and summarise it.
+
+    A SUMO failure mid-run does not raise: the run's status becomes ``error`` with the reason, and the
+    steps recorded so far are kept. Bad input (scenario, track, controller name) raises before SUMO starts.
+    """
+    scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    seed = scn.seed if seed is None else seed
+    if duration_s is not None:
+        scn = scn.with_overrides(duration_s=duration_s)
+    t0 = time.perf_counter()
+    ctrl = make_controller(controller, controller_context(scn, policy_path))
+    world = World(scn, seed=seed, ego_by_sumo=ctrl.drives_in_sumo, backend=backend, gui=gui)
+    ctrl.reset(seed)
+    rows: list[dict[str, object]] = []
+    status, error = "ok", ""
+    n_steps = int(round(scn.duration_s / scn.step_length_s))
+    try:
+        snap = world.reset()
+        backwards = 0.0
+        for _ in range(n_steps):
+            cmd = ctrl.act(snap.sensors)
+            snap = world.step(cmd.steer, cmd.accel)
+            rows.append(_row(snap, cmd.components))
+            backwards = backwards + scn.step_length_s if math.cos(snap.sensors.angle) < 0 else 0.0
+            if abs(snap.sensors.track_pos) > LOST_TRACK_POS or backwards >= BACKWARDS_S:
+                status = "lost"
+                break
+    except SumoError as exc:
+        status, error = "error", str(exc)
+    finally:
+        world.close()
+    trace = pd.DataFrame(rows)
+    mon = world.monitor
+    summary = summarize(
+        trace, scenario=scn.name, controller=controller, seed=seed, status=status,
+        collisions=len(mon.collisions), offroad_events=len(mon.offroads),
+        wall_time_s=time.perf_counter() - t0, sumo_collision_reports=mon.sumo_reports, error=error,
+    )
+    collisions = pd.DataFrame(
+        [
+            {"partner": c.partner, "time_s": c.time_s, "steps": c.steps, "rel_speed_mps": c.rel_speed_mps,
+             "sumo_confirmed": c.sumo_confirmed}
+            for c in mon.collisions
+        ],
+        columns=["partner", "time_s", "steps", "rel_speed_mps", "sumo_confirmed"],
+    )
+    result = EpisodeResult(trace, summary, collisions)
+    if out is not None:
+        write_result(result, Path(out))
+    return result
+
+
+def write_result(result: EpisodeResult, out: Path) -> None:
+    """``out/trace.parquet``, ``out/collisions.parquet`` and ``out/summary.parquet`` (written last)."""
+    write_parquet_atomic(result.trace, out / "trace.parquet")
+    write_parquet_atomic(result.collisions, out / "collisions.parquet")
+    write_parquet_atomic(pd.DataFrame([result.summary]), out / "summary.parquet")

@@ -1,0 +1,281 @@
+"""Scenario files: a validated, frozen description of one co-simulation episode.
+
+A scenario is a TOML file in ``sumo_scenarios/scenarios/``. Every field has a unit in its name or its
+description; unknown keys and wrong types are rejected with the file, the field and the reason
+(:class:`ScenarioError`). See the README's "Scenario format" section for a complete example.
+
+Geometry that needs the track (an ego start beyond the loop, a lane that does not exist, a vehicle placed
+on top of the ego) is checked by :func:`check_against_track` once the track is loaded.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+if TYPE_CHECKING:
+    from cosim.geometry import Track
+
+SCENARIO_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "scenarios"
+
+PosFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+
+
+class ScenarioError(ValueError):
+    """A scenario (or suite) file is wrong: the message names the file, the field and the reason."""
+
+    def __init__(self, file: str | Path, field: str, reason: str) -> None:
+        self.file, self.field, self.reason = str(file), field, reason
+        super().__init__(f"{file}: {field}: {reason}")
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=False, validate_default=True)
+
+
+class VehicleOverrides(_Frozen):
+    """Overrides of the ego's :class:`cosim.dynamics.VehicleParams` (same field names and units)."""
+
+    model_config = ConfigDict(extra="allow", frozen=True)
+
+
+class EgoSpec(_Frozen):
+    start_s_m: NonNegFloat = Field(0.0, description="ego start: arc length along the loop [m]")
+    lateral_offset_m: FiniteFloat = Field(0.0, description="ego start: offset from the axis, + left [m]")
+    speed_mps: NonNegFloat = Field(10.0, description="ego start speed [m/s]")
+    target_speed_mps: PosFloat | None = Field(
+        None, description="cruise speed for the path-tracking speed rule [m/s]; default 0.8 x speed limit"
+    )
+    vehicle: dict[str, float] = Field(default_factory=dict, description="VehicleParams overrides")
+
+
+class TrafficSpec(_Frozen):
+    count: Annotated[int, Field(ge=0, le=2000)] | None = Field(
+        None, description="number of background vehicles (or give density_per_km)"
+    )
+    density_per_km: NonNegFloat | None = Field(None, description="background vehicles per km of loop")
+    speed_factor: PosFloat = Field(0.85, description="mean desired speed / speed limit [-]")
+    speed_dev: NonNegFloat = Field(0.1, description="std. dev. of the speed factor [-]")
+    sigma: Annotated[float, Field(ge=0, le=1)] = Field(0.5, description="Krauss driver imperfection [-]")
+    lane_weights: list[NonNegFloat] | None = Field(
+        None, description="relative share of vehicles per lane index (0 = rightmost); default uniform"
+    )
+    clear_ahead_m: NonNegFloat = Field(40.0, description="no background car within this gap ahead of the ego at start [m]")
+    clear_behind_m: NonNegFloat = Field(20.0, description="no background car within this gap behind the ego at start [m]")
+    lane_change: bool = Field(True, description="background cars may change lanes")
+
+    @model_validator(mode="after")
+    def _count_or_density(self) -> TrafficSpec:
+        if self.count is not None and self.density_per_km is not None:
+            raise ValueError("give either count or density_per_km, not both")
+        if self.lane_weights is not None and (not self.lane_weights or sum(self.lane_weights) <= 0):
+            raise ValueError("lane_weights must have a positive sum")
+        return self
+
+    def vehicle_count(self, loop_length_m: float) -> int:
+        """Number of background vehicles on a loop of the given length [m]."""
+        if self.count is not None:
+            return self.count
+        if self.density_per_km is not None:
+            return int(round(self.density_per_km * loop_length_m / 1000.0))
+        return 0
+
+
+class NamedVehicle(_Frozen):
+    id: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")]
+    ahead_m: FiniteFloat = Field(description="gap along the loop from the ego, negative = behind [m]")
+    lane: Annotated[int, Field(ge=0)] = Field(1, description="lane index, 0 = rightmost")
+    speed_mps: NonNegFloat = Field(10.0, description="initial and desired speed [m/s]")
+    keep_speed: bool = Field(True, description="hold speed_mps as its maximum (a slow or stopped car)")
+    lane_change: bool = Field(False, description="may change lanes on its own")
+
+
+class EventSpec(_Frozen):
+    vehicle: str = Field(description="id of a named vehicle")
+    action: Literal["change_lane", "set_speed", "stop"] = Field(
+        description="change_lane (to lane), set_speed (to speed_mps within SUMO's limits), stop (brake to 0)"
+    )
+    at_s: NonNegFloat | None = Field(None, description="simulation time that triggers the event [s]")
+    when_gap_m: NonNegFloat | None = Field(
+        None, description="trigger when the vehicle is at most this far ahead of the ego along the loop [m]"
+    )
+    lane: Annotated[int, Field(ge=0)] | None = Field(None, description="target lane for change_lane")
+    speed_mps: NonNegFloat | None = Field(None, description="target speed for set_speed [m/s]")
+    duration_s: NonNegFloat = Field(2.0, description="time a change_lane holds the target lane [s]")
+
+    @model_validator(mode="after")
+    def _trigger_and_args(self) -> EventSpec:
+        if (self.at_s is None) == (self.when_gap_m is None):
+            raise ValueError("give exactly one trigger: at_s or when_gap_m")
+        if self.action == "change_lane" and self.lane is None:
+            raise ValueError("change_lane needs lane")
+        if self.action == "set_speed" and self.speed_mps is None:
+            raise ValueError("set_speed needs speed_mps")
+        return self
+
+
+class SumoSpec(_Frozen):
+    lateral_resolution_m: NonNegFloat = Field(
+        0.0, description="sublane model resolution [m]; 0 = off (about 3x slower when on)"
+    )
+    extra_options: list[str] = Field(default_factory=list, description="further sumo command-line options")
+
+
+class BoundsSpec(_Frozen):
+    """What the regression suite asserts for this scenario (per run, per controller listed)."""
+
+    controllers: list[str] = Field(default_factory=lambda: ["fusion"])
+    max_collisions: Annotated[int, Field(ge=0)] | None = None
+    max_offroad_events: Annotated[int, Field(ge=0)] | None = None
+    max_lat_dev_m: PosFloat | None = None
+    min_distance_m: NonNegFloat | None = None
+
+
+class Scenario(_Frozen):
+    """One episode: a track, traffic, named vehicles and events. Frozen once loaded."""
+
+    name: str = Field(description="scenario name (default: the file stem)")
+    description: str = Field("", description="one line: what this scenario tests")
+    track: str = Field(description="bundled track name or a path to a SUMO .net.xml")
+    loop_edges: list[str] | None = Field(None, description="ordered loop edges for a user net; None = find it")
+    duration_s: PosFloat = Field(60.0, description="episode time limit [s]")
+    step_length_s: Annotated[float, Field(gt=0, le=1.0, allow_inf_nan=False)] = Field(
+        0.1, description="SUMO and control step [s]"
+    )
+    seed: Annotated[int, Field(ge=0)] = Field(0, description="default seed (the CLI's --seed overrides it)")
+    ego: EgoSpec = Field(default_factory=EgoSpec)
+    traffic: TrafficSpec = Field(default_factory=TrafficSpec)
+    vehicles: list[NamedVehicle] = Field(default_factory=list)
+    events: list[EventSpec] = Field(default_factory=list)
+    sumo: SumoSpec = Field(default_factory=SumoSpec)
+    bounds: BoundsSpec = Field(default_factory=BoundsSpec)
+    source: str = Field("", description="file the scenario was read from (set by the loader)")
+
+    @field_validator("duration_s")
+    @classmethod
+    def _finite(cls, v: float) -> float:
+        if not math.isfinite(v):
+            raise ValueError("must be finite")
+        return v
+
+    @model_validator(mode="after")
+    def _cross_checks(self) -> Scenario:
+        ids = [v.id for v in self.vehicles]
+        dup = {i for i in ids if ids.count(i) > 1}
+        if dup:
+            raise ValueError(f"vehicles: duplicate id {sorted(dup)[0]!r}")
+        for k, ev in enumerate(self.events):
+            if ev.vehicle not in ids:
+                raise ValueError(f"events[{k}].vehicle: {ev.vehicle!r} is not a named vehicle")
+        if self.duration_s < self.step_length_s:
+            raise ValueError("duration_s is shorter than one step")
+        return self
+
+    def with_overrides(self, **changes: object) -> Scenario:
+        """A validated copy with top-level fields replaced (e.g. ``seed``, ``duration_s``)."""
+        data = self.model_dump()
+        data.update(changes)
+        return Scenario.model_validate(data)
+
+
+def _loc(err: dict) -> str:
+    parts: list[str] = []
+    for p in err.get("loc", ()):
+        if isinstance(p, int):
+            parts[-1:] = [f"{parts[-1]}[{p}]"] if parts else [f"[{p}]"]
+        elif p not in ("int", "float", "constrained-int", "constrained-float", "function-after"):
+            parts.append(str(p))
+    return ".".join(parts) or "(top level)"
+
+
+def _reason(err: dict) -> str:
+    msg = str(err.get("msg", "invalid"))
+    if err.get("type") == "extra_forbidden":
+        return "unknown key"
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    inp = err.get("input")
+    if err.get("type") not in ("missing",) and not isinstance(inp, dict | list):
+        msg += f" (got {inp!r})"
+    return msg
+
+
+def validation_to_error(file: str | Path, exc: ValidationError) -> ScenarioError:
+    """Turn pydantic's error into one line naming the file, the first failing field and the reason."""
+    err = exc.errors()[0]
+    field, reason = _loc(err), _reason(err)
+    if field == "(top level)" and ": " in reason:
+        field, reason = reason.split(": ", 1)
+    return ScenarioError(file, field, reason)
+
+
+def resolve_scenario_path(name_or_path: str | Path) -> Path:
+    """A path as given, or a bundled scenario by name (``sumo_scenarios/scenarios/<name>.toml``)."""
+    p = Path(name_or_path)
+    if p.suffix == ".toml" or p.exists():
+        return p
+    return SCENARIO_DIR / f"{name_or_path}.toml"
+
+
+def read_toml(path: Path) -> dict:
+    """Read a TOML file, turning every failure into a :class:`ScenarioError` naming the file."""
+    if not path.is_file():
+        raise ScenarioError(path, "(file)", "no such file")
+    text = path.read_bytes()
+    if not text.strip():
+        raise ScenarioError(path, "(file)", "the file is empty")
+    try:
+        return tomllib.loads(text.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(path, "(file)", f"not UTF-8 text: {exc.reason}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(path, "(syntax)", f"broken TOML: {exc}") from None
+
+
+def load_scenario(name_or_path: str | Path) -> Scenario:
+    """Load and validate a scenario file; a relative ``track`` path is taken relative to the file."""
+    path = resolve_scenario_path(name_or_path)
+    data = read_toml(path)
+    data.setdefault("name", path.stem)
+    track = data.get("track")
+    if isinstance(track, str) and track.endswith(".net.xml") and not Path(track).is_absolute():
+        data["track"] = str((path.parent / track).resolve())
+    data["source"] = str(path)
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise validation_to_error(path, exc) from None
+
+
+def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, vehicle_width_m: float) -> None:
+    """Checks that need the loaded track: start within the loop, lanes that exist, no overlap with the ego."""
+    src = scn.source or scn.name
+    if scn.ego.start_s_m >= track.length:
+        raise ScenarioError(
+            src, "ego.start_s_m", f"{scn.ego.start_s_m} m is beyond the loop (length {track.length:.1f} m)"
+        )
+    if abs(scn.ego.lateral_offset_m) >= track.width / 2:
+        raise ScenarioError(
+            src, "ego.lateral_offset_m", f"{scn.ego.lateral_offset_m} m is off the {track.width:.1f} m road"
+        )
+    if scn.traffic.lane_weights is not None and len(scn.traffic.lane_weights) != track.lanes:
+        raise ScenarioError(
+            src, "traffic.lane_weights", f"has {len(scn.traffic.lane_weights)} entries, track has {track.lanes} lanes"
+        )
+    for k, v in enumerate(scn.vehicles):
+        if v.lane >= track.lanes:
+            raise ScenarioError(src, f"vehicles[{k}].lane", f"lane {v.lane} does not exist (track has {track.lanes})")
+        if abs(v.ahead_m) >= track.length / 2:
+            raise ScenarioError(src, f"vehicles[{k}].ahead_m", f"{v.ahead_m} m is more than half the loop")
+        lane_y = (v.lane + 0.5) * track.lane_width - track.width / 2
+        if abs(v.ahead_m) < vehicle_length_m and abs(lane_y - scn.ego.lateral_offset_m) < vehicle_width_m:
+            raise ScenarioError(src, f"vehicles[{k}]", f"{v.id!r} is placed on top of the ego")
+    for k, ev in enumerate(scn.events):
+        if ev.lane is not None and ev.lane >= track.lanes:
+            raise ScenarioError(src, f"events[{k}].lane", f"lane {ev.lane} does not exist (track has {track.lanes})")

@@ -1,0 +1,375 @@
+"""The SUMO session: one simulation over libsumo in process (or TraCI + sumo-gui to watch).
+
+Background traffic circles the loop for ever (``<route repeat=...>``); the ego is a SUMO vehicle that is
+either placed each step with ``moveToXY`` (bit 1 of keepRoute set: exact position, lateral offset included)
+so that SUMO drivers see and react to it, or, for the ``sumo`` controller, driven by SUMO itself.
+Neighbours within the sensor range come from one context subscription per step.
+
+libsumo holds one simulation per process: a second :meth:`SumoSession.start` in the same process replaces
+the first. Errors are wrapped in :class:`SumoError` with the scenario's name and a readable reason.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+import sumolib
+
+from cosim.geometry import Track
+from cosim.scenario import Scenario
+
+EGO_ID = "ego"
+BG_TYPE = "bg"
+NAMED_TYPE = "named"
+EGO_TYPE = "ego"
+ROUTE_REPEAT = 10_000
+CONTEXT_RANGE_M = 200.0
+# keepRoute bits for moveToXY: bit 1 = place at the exact position (lateral offset kept, even off the lanes)
+MOVE_EXACT = 2
+
+
+class SumoError(RuntimeError):
+    """SUMO failed; the message names the scenario and what went wrong in the user's terms."""
+
+
+@dataclass(frozen=True, slots=True)
+class Neighbours:
+    """Vehicles within the sensor range at one step; centre of each body, world frame.
+
+    ``x``, ``y`` [m]; ``yaw`` [rad] math convention; ``speed`` [m/s]; ``length``, ``width`` [m].
+    """
+
+    ids: tuple[str, ...]
+    x: np.ndarray
+    y: np.ndarray
+    yaw: np.ndarray
+    speed: np.ndarray
+    length: np.ndarray
+    width: np.ndarray
+
+    @staticmethod
+    def empty() -> Neighbours:
+        z = np.zeros(0)
+        return Neighbours((), z, z, z, z, z, z)
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+
+def sumo_angle_to_yaw(angle_deg: float) -> float:
+    """SUMO's heading (degrees, 0 = north, clockwise) to yaw (rad, 0 = +x, counter-clockwise)."""
+    return math.radians(90.0 - angle_deg)
+
+
+def yaw_to_sumo_angle(yaw: float) -> float:
+    """Yaw (rad, math convention) to SUMO's heading in degrees (0 = north, clockwise)."""
+    return (90.0 - math.degrees(yaw)) % 360.0
+
+
+def _sumo_module(backend: str) -> ModuleType:
+    if backend == "libsumo":
+        import libsumo
+
+        return libsumo
+    if backend == "traci":
+        import traci
+
+        return traci
+    raise ValueError(f"unknown SUMO backend {backend!r} (libsumo or traci)")
+
+
+class SumoSession:
+    """One running SUMO simulation for one scenario and seed.
+
+    Parameters: ``ego_length_m`` / ``ego_width_m`` size the ego's SUMO vehicle type; ``ego_by_sumo`` makes
+    SUMO's own driver models drive the ego; ``backend`` is ``libsumo`` (in process, fast) or ``traci``
+    (socket; ``gui=True`` opens sumo-gui).
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        track: Track,
+        seed: int,
+        ego_length_m: float,
+        ego_width_m: float,
+        ego_by_sumo: bool = False,
+        backend: str = "libsumo",
+        gui: bool = False,
+    ) -> None:
+        self.scenario, self.track, self.seed = scenario, track, seed
+        self.ego_length, self.ego_width = ego_length_m, ego_width_m
+        self.ego_by_sumo = ego_by_sumo
+        self.backend = "traci" if gui else backend
+        self.gui = gui
+        self.ts: Any = _sumo_module(self.backend)
+        self._tmp: tempfile.TemporaryDirectory[str] | None = None
+        self._sizes: dict[str, tuple[float, float]] = {}
+        self.running = False
+        self.time = 0.0
+        self.named_ids: tuple[str, ...] = tuple(v.id for v in scenario.vehicles)
+
+    # ----------------------------------------------------------------------------------------- set-up
+    def _fail(self, what: str, exc: BaseException) -> SumoError:
+        return SumoError(f"scenario {self.scenario.name!r}: {what}: {exc}")
+
+    def _write_routes(self, folder: Path) -> Path:
+        tr, edges = self.scenario.traffic, self.track.edges
+        routes = []
+        for k in range(len(edges)):
+            rot = " ".join(edges[k:] + edges[:k])
+            routes.append(f'  <route id="loop{k}" edges="{rot}" repeat="{ROUTE_REPEAT}"/>')
+        text = "\n".join(
+            [
+                "<routes>",
+                f'  <vType id="{BG_TYPE}" vClass="passenger" length="4.5" width="1.8" sigma="{tr.sigma}" '
+                f'speedFactor="normc({tr.speed_factor},{tr.speed_dev},0.2,2.0)"/>',
+                f'  <vType id="{NAMED_TYPE}" vClass="passenger" length="4.5" width="1.8" sigma="0" speedFactor="1"/>',
+                f'  <vType id="{EGO_TYPE}" vClass="passenger" length="{self.ego_length}" width="{self.ego_width}" '
+                'sigma="0" speedFactor="1" color="1,0,0"/>',
+                *routes,
+                "</routes>",
+                "",
+            ]
+        )
+        path = folder / "loop.rou.xml"
+        path.write_text(text)
+        return path
+
+    def _command(self, routes: Path) -> list[str]:
+        scn = self.scenario
+        binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
+        cmd = [
+            binary,
+            "-n", str(self.track.net_file),
+            "-r", str(routes),
+            "--step-length", repr(scn.step_length_s),
+            "--seed", str(self.seed),
+            "--collision.action", "warn",
+            "--collision.check-junctions", "true",
+            "--time-to-teleport", "-1",
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+            "--duration-log.disable", "true",
+        ]
+        if scn.sumo.lateral_resolution_m > 0:
+            cmd += ["--lateral-resolution", repr(scn.sumo.lateral_resolution_m)]
+        if self.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true"]
+        return cmd + list(scn.sumo.extra_options)
+
+    def _place(self, s: float, lane: int) -> tuple[str, float, int]:
+        """(route id, depart position on its first edge [m], lane) for arc length ``s`` on ``lane``."""
+        edge, offset = self.track.edge_at(s)
+        k = self.track.edges.index(edge)
+        edge_len = self.ts.lane.getLength(f"{edge}_{lane}")
+        pos = min(max(offset, 0.1), edge_len - 0.1)
+        return f"loop{k}", pos, lane
+
+    def start(self) -> None:
+        """Start SUMO, insert the ego, the named vehicles and the background traffic, step once."""
+        self.close()
+        self._tmp = tempfile.TemporaryDirectory(prefix="cosim-")
+        routes = self._write_routes(Path(self._tmp.name))
+        try:
+            if self.backend == "traci":
+                self.ts.start(self._command(routes), label=f"cosim-{id(self)}")
+            else:
+                self.ts.start(self._command(routes))
+        except Exception as exc:  # libsumo gives a bare "Process Error"; say what was being started
+            raise self._fail(f"SUMO did not start on net {self.track.net_file}", exc) from None
+        self.running = True
+        try:
+            self._populate()
+            self.ts.simulationStep()
+            self._configure_after_insertion()
+        except SumoError:
+            raise
+        except Exception as exc:
+            raise self._fail("setting up the vehicles failed", exc) from None
+        self.time = self.ts.simulation.getTime()
+
+    def _populate(self) -> None:
+        scn, ts = self.scenario, self.ts
+        ego_s = scn.ego.start_s_m
+        ego_lane = self._lane_of_offset(scn.ego.lateral_offset_m)
+        route, pos, lane = self._place(ego_s, ego_lane)
+        ts.vehicle.add(EGO_ID, route, typeID=EGO_TYPE, departPos=f"{pos:.2f}", departLane=str(lane),
+                       departSpeed=f"{scn.ego.speed_mps:.3f}")
+        taken: list[tuple[float, int]] = [(ego_s, ego_lane)]
+        for v in scn.vehicles:
+            s = (ego_s + v.ahead_m) % self.track.length
+            route, pos, lane = self._place(s, v.lane)
+            ts.vehicle.add(v.id, route, typeID=NAMED_TYPE, departPos=f"{pos:.2f}", departLane=str(lane),
+                           departSpeed=f"{v.speed_mps:.3f}")
+            taken.append((s, v.lane))
+        for k, (s, lane) in enumerate(self._background_slots(taken)):
+            route, pos, lane = self._place(s, lane)
+            ts.vehicle.add(f"bg{k}", route, typeID=BG_TYPE, departPos=f"{pos:.2f}", departLane=str(lane),
+                           departSpeed="max")
+
+    def _lane_of_offset(self, e: float) -> int:
+        lane = int((e + self.track.width / 2) // self.track.lane_width)
+        return min(max(lane, 0), self.track.lanes - 1)
+
+    def _background_slots(self, taken: list[tuple[float, int]]) -> list[tuple[float, int]]:
+        """Seeded start slots (arc length [m], lane) for the background cars, evenly spread per lane.
+
+        Cars keep ``clear_ahead_m`` / ``clear_behind_m`` from the ego and 12 m from named vehicles on
+        the same lane; a scenario asking for more cars than fit gets a clear error.
+        """
+        tr, L, lanes = self.scenario.traffic, self.track.length, self.track.lanes
+        n = tr.vehicle_count(L)
+        if n == 0:
+            return []
+        rng = np.random.default_rng(self.seed)
+        weights = np.asarray(tr.lane_weights if tr.lane_weights else [1.0] * lanes, dtype=float)
+        counts = np.floor(weights / weights.sum() * n).astype(int)
+        for i in np.argsort(-(weights / weights.sum() * n - counts))[: n - counts.sum()]:
+            counts[i] += 1
+        ego_s = taken[0][0]
+        slots: list[tuple[float, int]] = []
+        for lane in range(lanes):
+            m = int(counts[lane])
+            if m == 0:
+                continue
+            free = L - tr.clear_ahead_m - tr.clear_behind_m
+            spacing = free / m
+            if spacing < 8.0:
+                raise SumoError(
+                    f"scenario {self.scenario.name!r}: traffic: {n} vehicles do not fit on the "
+                    f"{L:.0f} m loop (lane {lane} would need {m} cars {spacing:.1f} m apart, min 8 m)"
+                )
+            base = ego_s + tr.clear_ahead_m + spacing * (np.arange(m) + 0.5)
+            jitter = rng.uniform(-0.25, 0.25, m) * (spacing - 8.0)
+            for s in (base + jitter) % L:
+                if any(ln == lane and abs(self.track.delta_s(s, ts_)) < 12.0 for ts_, ln in taken[1:]):
+                    s = (s + 12.0) % L
+                slots.append((float(s), lane))
+        return slots
+
+    def _configure_after_insertion(self) -> None:
+        ts, scn = self.ts, self.scenario
+        loaded = set(ts.vehicle.getIDList())
+        missing = [v for v in (EGO_ID, *self.named_ids) if v not in loaded]
+        if missing:
+            raise SumoError(
+                f"scenario {scn.name!r}: SUMO could not insert {missing} (another vehicle too close?)"
+            )
+        if not self.ego_by_sumo:
+            ts.vehicle.setSpeedMode(EGO_ID, 0)
+            ts.vehicle.setLaneChangeMode(EGO_ID, 0)
+        for v in scn.vehicles:
+            if v.keep_speed:
+                ts.vehicle.setSpeed(v.id, v.speed_mps)
+            if not v.lane_change:
+                ts.vehicle.setLaneChangeMode(v.id, 0)
+        if not scn.traffic.lane_change:
+            for vid in loaded:
+                if vid.startswith("bg"):
+                    ts.vehicle.setLaneChangeMode(vid, 0)
+        c = self._const()
+        ts.vehicle.subscribeContext(
+            EGO_ID, c.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RANGE_M, [c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED]
+        )
+
+    def _const(self) -> Any:
+        return self.ts.constants
+
+    # ----------------------------------------------------------------------------------------- per step
+    def move_ego(self, x: float, y: float, yaw: float, speed: float) -> None:
+        """Place the ego's centre at (x, y) [m] with heading ``yaw`` [rad] and speed [m/s] for this step."""
+        half = 0.5 * self.ego_length
+        fx, fy = x + half * math.cos(yaw), y + half * math.sin(yaw)  # SUMO positions the front bumper
+        try:
+            self.ts.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(yaw), MOVE_EXACT)
+            self.ts.vehicle.setPreviousSpeed(EGO_ID, max(speed, 0.0))
+        except Exception as exc:
+            raise self._fail(f"moving the ego to ({x:.1f}, {y:.1f}) failed", exc) from None
+
+    def step(self) -> None:
+        """Advance SUMO by one step."""
+        try:
+            self.ts.simulationStep()
+        except Exception as exc:
+            raise self._fail(f"SUMO step at t={self.time:.1f} s failed", exc) from None
+        self.time += self.scenario.step_length_s
+
+    def ego_pose(self) -> tuple[float, float, float, float]:
+        """The ego's centre (x, y) [m], yaw [rad] and speed [m/s] as SUMO has it."""
+        ts = self.ts
+        fx, fy = ts.vehicle.getPosition(EGO_ID)
+        yaw = sumo_angle_to_yaw(ts.vehicle.getAngle(EGO_ID))
+        half = 0.5 * self.ego_length
+        return fx - half * math.cos(yaw), fy - half * math.sin(yaw), yaw, ts.vehicle.getSpeed(EGO_ID)
+
+    def neighbours(self) -> Neighbours:
+        """Vehicles within 200 m of the ego from the context subscription (ego excluded), body centres."""
+        try:
+            res = self.ts.vehicle.getContextSubscriptionResults(EGO_ID)
+        except Exception as exc:
+            raise self._fail("reading the neighbours failed", exc) from None
+        res.pop(EGO_ID, None)
+        if not res:
+            return Neighbours.empty()
+        c = self._const()
+        ids = tuple(res)
+        n = len(ids)
+        fx, fy, yaw, spd, ln, wd = (np.empty(n) for _ in range(6))
+        p_, a_, s_ = c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED
+        for i, vid in enumerate(ids):
+            r = res[vid]
+            fx[i], fy[i] = r[p_]
+            yaw[i] = math.radians(90.0 - r[a_])
+            spd[i] = r[s_]
+            size = self._sizes.get(vid)
+            if size is None:
+                size = (self.ts.vehicle.getLength(vid), self.ts.vehicle.getWidth(vid))
+                self._sizes[vid] = size
+            ln[i], wd[i] = size
+        cx = fx - 0.5 * ln * np.cos(yaw)
+        cy = fy - 0.5 * ln * np.sin(yaw)
+        return Neighbours(ids, cx, cy, yaw, spd, ln, wd)
+
+    def sumo_collisions(self) -> list[str]:
+        """SUMO's own collision report this step (partners of the ego); a cross-check only."""
+        out = []
+        for col in self.ts.simulation.getCollisions():
+            if col.collider == EGO_ID:
+                out.append(col.victim)
+            elif col.victim == EGO_ID:
+                out.append(col.collider)
+        return out
+
+    # ----------------------------------------------------------------------------------------- events
+    def change_lane(self, vid: str, lane: int, duration_s: float) -> None:
+        self.ts.vehicle.changeLane(vid, lane, duration_s)
+
+    def set_speed(self, vid: str, speed: float) -> None:
+        """Hold ``speed`` [m/s]; SUMO reaches it within the vehicle's acceleration and braking limits."""
+        self.ts.vehicle.setSpeed(vid, max(speed, 0.0))
+
+    def close(self) -> None:
+        """Close SUMO (safe to call twice) and remove the temporary route file."""
+        if self.running:
+            try:
+                self.ts.close()
+            except Exception:  # noqa: BLE001 - a dead SUMO is closed already
+                pass
+            self.running = False
+        if self._tmp is not None:
+            self._tmp.cleanup()
+            self._tmp = None
+
+    def __enter__(self) -> SumoSession:
+        self.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
