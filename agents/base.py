@@ -23,7 +23,11 @@ class Command:
 
 @runtime_checkable
 class Controller(Protocol):
-    """Maps TORCS sensors to a command. ``drives_in_sumo`` True means SUMO's own driver moves the ego."""
+    """Maps TORCS sensors to a command.
+
+    ``drives_in_sumo`` True means SUMO's own driver moves the ego. A controller that never reads the 19 track
+    range finders may set ``needs_range_finders = False`` so the world skips computing them.
+    """
 
     name: str
     drives_in_sumo: bool

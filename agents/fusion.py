@@ -84,8 +84,9 @@ def fuse(
     a, b, lam = weights.alpha, weights.beta, weights.lam
     steer_raw = a * values["delta_l"] + b * values["delta_f"] + lam * values["delta_p"]
     accel_raw = a * values["tau_l"] + b * values["tau_f"] + lam * values["tau_p"]
-    steer = min(1.0, max(-1.0, steer_raw))
-    accel = min(1.0, max(-1.0, accel_raw))
+    # steer_raw / accel_raw can only be +-inf (overflow of huge finite terms), never NaN; clip handles both.
+    steer = min(1.0, max(-1.0, steer_raw)) if not math.isnan(steer_raw) else 0.0
+    accel = min(1.0, max(-1.0, accel_raw)) if not math.isnan(accel_raw) else 0.0
     components = dict(values)
     components.update(
         alpha=a,

@@ -87,43 +87,36 @@ class Contact:
     rel_speeds: tuple[float, ...]
 
 
-def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, n_exact: int = 1) -> Contact:
+def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact_margin_m: float = 10.0) -> Contact:
     """Contacts, nearest gap and time-to-collision of the ego against its neighbours.
 
-    Bodies are tested exactly only for the ``n_exact`` nearest centres (and every vehicle whose centre is
-    within the two half-diagonals); ``ego_vx``/``ego_vy`` are world-frame velocities [m/s]. Time-to-collision
-    is the nearest body gap divided by the closing speed along the line of centres, over vehicles closing in.
+    Bodies are tested exactly (separating axes, polygon distance) for every vehicle whose centre is within
+    the two half-diagonals plus ``exact_margin_m``; farther away the gap is the centre distance minus the
+    two half-diagonals (a lower bound, off by at most a few metres at distances where it does not matter).
+    ``ego_vx``/``ego_vy`` are world-frame velocities [m/s]. Time-to-collision is the gap divided by the
+    closing speed along the line of centres, over the vehicles closing in.
     """
     if len(nb) == 0:
         return Contact((), NO_GAP_M, "", NO_TTC_S, ())
     dx, dy = nb.x - ego.x, nb.y - ego.y
     dist = np.hypot(dx, dy)
     reach = 0.5 * (np.hypot(nb.length, nb.width) + math.hypot(ego.length, ego.width))
-    order = np.argsort(dist)
-    candidates = set(order[:n_exact].tolist()) | set(np.nonzero(dist <= reach)[0].tolist())
-    partners: list[str] = []
-    rel: list[float] = []
-    best_gap, best_id = NO_GAP_M, ""
+    gaps = np.maximum(dist - reach, 0.0)
     vx, vy = nb.speed * np.cos(nb.yaw), nb.speed * np.sin(nb.yaw)
     rvx, rvy = vx - ego_vx, vy - ego_vy
-    closing = -(dx * rvx + dy * rvy) / np.maximum(dist, 1e-6)  # > 0 when approaching [m/s]
-    ttc = NO_TTC_S
-    for i in sorted(candidates):
+    partners: list[str] = []
+    rel: list[float] = []
+    for i in np.nonzero(dist <= reach + exact_margin_m)[0]:
         other = Box(float(nb.x[i]), float(nb.y[i]), float(nb.yaw[i]), float(nb.length[i]), float(nb.width[i]))
-        gap = box_gap(ego, other)
-        if gap <= 0.0:
+        gaps[i] = box_gap(ego, other)
+        if gaps[i] <= 0.0:
             partners.append(nb.ids[i])
             rel.append(float(math.hypot(rvx[i], rvy[i])))
-        if gap < best_gap:
-            best_gap, best_id = gap, nb.ids[i]
-        if closing[i] > 1e-3:
-            ttc = min(ttc, gap / float(closing[i]))
-    # vehicles not tested exactly: centre distance minus both half-diagonals bounds their gap from below
-    rough = np.maximum(dist - reach, 0.0)
-    for i in np.nonzero(closing > 1e-3)[0]:
-        if i not in candidates:
-            ttc = min(ttc, float(rough[i] / closing[i]))
-    return Contact(tuple(partners), best_gap, best_id, ttc, tuple(rel))
+    closing = -(dx * rvx + dy * rvy) / np.maximum(dist, 1e-6)  # > 0 when approaching [m/s]
+    k = int(np.argmin(gaps))
+    approaching = closing > 1e-3
+    ttc = float(np.min(gaps[approaching] / closing[approaching])) if approaching.any() else NO_TTC_S
+    return Contact(tuple(partners), float(gaps[k]), nb.ids[k], ttc, tuple(rel))
 
 
 @dataclass(frozen=True, slots=True)

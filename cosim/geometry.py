@@ -193,8 +193,8 @@ class Track:
         self.pieces = tuple(pieces)
         normal_pieces = [p for p in pieces if not p.internal]
         tot = sum(p.s1 - p.s0 for p in normal_pieces)
-        self.speed_limit = sum(p.speed * (p.s1 - p.s0) for p in normal_pieces) / tot
         self.max_speed_limit = max(p.speed for p in pieces)
+        self.speed_limit = min(sum(p.speed * (p.s1 - p.s0) for p in normal_pieces) / tot, self.max_speed_limit)
         self._n = n
         self._normal = normal
         self._seg = seg
@@ -240,10 +240,10 @@ class Track:
         doubled = np.vstack((tab, tab))
         doubled[len(tab):, 0] += self.length
         self._b_start = doubled[:, 0].tolist()
-        self._bx = np.ascontiguousarray(doubled[:, 1])
-        self._by = np.ascontiguousarray(doubled[:, 2])
-        self._bvx = np.ascontiguousarray(doubled[:, 3])
-        self._bvy = np.ascontiguousarray(doubled[:, 4])
+        self._bz0 = doubled[:, 1] + 1j * doubled[:, 2]  # segment starts as complex numbers [m]
+        self._bz1 = self._bz0 + (doubled[:, 3] + 1j * doubled[:, 4])  # segment ends
+        self._bz0.setflags(write=False)
+        self._bz1.setflags(write=False)
 
     def __setattr__(self, key: str, value: Any) -> None:
         """Attributes are set once in ``__init__`` (the track is shared between episodes)."""
@@ -311,10 +311,10 @@ class Track:
         nx = nrm[:, 0] + t * dn[:, 0]
         ny = nrm[:, 1] + t * dn[:, 1]
         e = (rx * nx + ry * ny) / (nx * nx + ny * ny)
-        valid = ok & (t >= 0.0) & (t <= 1.0)
+        valid = ok & (t >= -1e-9) & (t <= 1.0 + 1e-9)  # tolerance: frames meet exactly at the vertices
         if valid.any():
             i = int(np.argmin(np.where(valid, np.abs(e), np.inf)))
-            return i, float(t[i]), float(e[i])
+            return i, min(max(float(t[i]), 0.0), 1.0), float(e[i])
         i = int(np.argmin(qx * qx + qy * qy))  # beyond every frame: nearest vertex
         return i, 0.0, float(qx[i] * nrm[i, 0] + qy[i] * nrm[i, 1])
 
@@ -440,19 +440,19 @@ class Track:
             s_lo = (proj.s - 2.0 * BORDER_MAX_SEGMENT_M) % self.length
             j0 = bisect.bisect_left(self._b_start, s_lo)
             j1 = bisect.bisect_right(self._b_start, s_lo + span)
-        vx = self._bvx[j0:j1]
-        vy = self._bvy[j0:j1]
-        qx = self._bx[j0:j1] - x
-        qy = self._by[j0:j1] - y
-        phi = yaw - ang
-        dx = np.cos(phi)[:, None]
-        dy = np.sin(phi)[:, None]
-        den = dx * vy - dy * vx  # cross(d, v)
-        qv = qx * vy - qy * vx  # cross(q, v): r = qv / den
-        qd = qx * dy - qy * dx  # cross(q, d): u = qd / den
-        den[den == 0.0] = 1e-300  # parallel: never a hit (u, r huge)
-        r = qv / den
-        u = qd / den
-        r[(u < 0.0) | (u > 1.0) | (r <= 0.0)] = np.inf
-        out = r.min(axis=1) if r.shape[1] else np.full(len(ang), max_range)
+        # rotate the border segments into each ray's frame (ray = +real axis from the car)
+        o = complex(x, y)
+        rot = np.exp(1j * (ang - yaw))[:, None]
+        a = rot * (self._bz0[j0:j1] - o)
+        b = rot * (self._bz1[j0:j1] - o)
+        k, j = np.nonzero(a.imag * b.imag <= 0.0)  # segment ends on both sides of the ray line
+        pa = a[k, j]
+        pb = b[k, j]
+        den = pb.imag - pa.imag
+        flat = den == 0.0  # segment lying on the ray line: ignored (its neighbours are hit)
+        den[flat] = 1.0
+        r = pa.real - pa.imag * (pb.real - pa.real) / den
+        ok = (r > 0.0) & ~flat
+        out = np.full(len(ang), max_range)
+        np.minimum.at(out, k[ok], r[ok])
         return np.minimum(out, max_range)

@@ -92,7 +92,10 @@ def run_episode(
         scn = scn.with_overrides(duration_s=duration_s)
     t0 = time.perf_counter()
     ctrl = make_controller(controller, controller_context(scn, policy_path))
-    world = World(scn, seed=seed, ego_by_sumo=ctrl.drives_in_sumo, backend=backend, gui=gui)
+    world = World(
+        scn, seed=seed, ego_by_sumo=ctrl.drives_in_sumo, backend=backend, gui=gui,
+        range_finders=getattr(ctrl, "needs_range_finders", True),
+    )
     ctrl.reset(seed)
     rows: list[dict[str, object]] = []
     status, error = "ok", ""

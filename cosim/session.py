@@ -32,6 +32,7 @@ ROUTE_REPEAT = 10_000
 CONTEXT_RANGE_M = 200.0
 # keepRoute bits for moveToXY: bit 1 = place at the exact position (lateral offset kept, even off the lanes)
 MOVE_EXACT = 2
+OTHER_LENGTH_M, OTHER_WIDTH_M = 4.5, 1.8  # body of every non-ego car [m]
 
 
 class SumoError(RuntimeError):
@@ -128,12 +129,14 @@ class SumoSession:
         text = "\n".join(
             [
                 "<routes>",
-                f'  <vType id="{BG_TYPE}" vClass="passenger" length="4.5" width="1.8" sigma="{tr.sigma}" '
+                f'  <vType id="{BG_TYPE}" vClass="passenger" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" sigma="{tr.sigma}" '
                 f'speedFactor="normc({tr.speed_factor},{tr.speed_dev},0.2,2.0)"/>',
-                f'  <vType id="{NAMED_TYPE}" vClass="passenger" length="4.5" width="1.8" sigma="0" speedFactor="1"/>',
+                f'  <vType id="{NAMED_TYPE}" vClass="passenger" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" '
+                'sigma="0" speedFactor="1"/>',
                 f'  <vType id="{EGO_TYPE}" vClass="passenger" length="{self.ego_length}" width="{self.ego_width}" '
                 'sigma="0" speedFactor="1" color="1,0,0"/>',
                 *routes,
+                *self._vehicles_xml(),
                 "</routes>",
                 "",
             ]
@@ -164,13 +167,13 @@ class SumoSession:
             cmd += ["--start", "true", "--quit-on-end", "true"]
         return cmd + list(scn.sumo.extra_options)
 
-    def _place(self, s: float, lane: int) -> tuple[str, float, int]:
-        """(route id, depart position on its first edge [m], lane) for arc length ``s`` on ``lane``."""
-        edge, offset = self.track.edge_at(s)
-        k = self.track.edges.index(edge)
-        edge_len = self.ts.lane.getLength(f"{edge}_{lane}")
-        pos = min(max(offset, 0.1), edge_len - 0.1)
-        return f"loop{k}", pos, lane
+    def _place(self, s: float, lane: int, length_m: float) -> tuple[str, float, int]:
+        """(route id, depart position [m], lane) that puts a body of ``length_m`` centred at arc length s.
+
+        SUMO's depart position is the front bumper, so the front goes half a length ahead of s.
+        """
+        edge, lane, pos = self.track.lane_position((s + 0.5 * length_m) % self.track.length, lane)
+        return f"loop{self.track.edges.index(edge)}", max(pos, 0.1), lane
 
     def start(self) -> None:
         """Start SUMO, insert the ego, the named vehicles and the background traffic, step once."""
@@ -186,7 +189,6 @@ class SumoSession:
             raise self._fail(f"SUMO did not start on net {self.track.net_file}", exc) from None
         self.running = True
         try:
-            self._populate()
             self.ts.simulationStep()
             self._configure_after_insertion()
         except SumoError:
@@ -195,28 +197,31 @@ class SumoSession:
             raise self._fail("setting up the vehicles failed", exc) from None
         self.time = self.ts.simulation.getTime()
 
-    def _populate(self) -> None:
-        scn, ts = self.scenario, self.ts
+    def _vehicles_xml(self) -> list[str]:
+        """The ego, the named vehicles and the background cars as ``<vehicle>`` elements departing at 0.
+
+        The ego and the named vehicles skip SUMO's insertion checks (a scenario may place a stopped car
+        close ahead on purpose); background cars keep them and depart at the highest safe speed.
+        """
+        scn = self.scenario
         ego_s = scn.ego.start_s_m
-        ego_lane = self._lane_of_offset(scn.ego.lateral_offset_m)
-        route, pos, lane = self._place(ego_s, ego_lane)
-        ts.vehicle.add(EGO_ID, route, typeID=EGO_TYPE, departPos=f"{pos:.2f}", departLane=str(lane),
-                       departSpeed=f"{scn.ego.speed_mps:.3f}")
+        ego_lane = self.track.lane_at(scn.ego.lateral_offset_m)
+
+        def veh(vid: str, vtype: str, s: float, lane: int, length: float, speed: str, checks: bool) -> str:
+            route, pos, lane = self._place(s, lane, length)
+            extra = "" if checks else ' insertionChecks="none"'
+            return (f'  <vehicle id="{vid}" type="{vtype}" route="{route}" depart="0" departPos="{pos:.2f}" '
+                    f'departLane="{lane}" departSpeed="{speed}"{extra}/>')
+
+        out = [veh(EGO_ID, EGO_TYPE, ego_s, ego_lane, self.ego_length, f"{scn.ego.speed_mps:.3f}", False)]
         taken: list[tuple[float, int]] = [(ego_s, ego_lane)]
         for v in scn.vehicles:
             s = (ego_s + v.ahead_m) % self.track.length
-            route, pos, lane = self._place(s, v.lane)
-            ts.vehicle.add(v.id, route, typeID=NAMED_TYPE, departPos=f"{pos:.2f}", departLane=str(lane),
-                           departSpeed=f"{v.speed_mps:.3f}")
+            out.append(veh(v.id, NAMED_TYPE, s, v.lane, OTHER_LENGTH_M, f"{v.speed_mps:.3f}", False))
             taken.append((s, v.lane))
         for k, (s, lane) in enumerate(self._background_slots(taken)):
-            route, pos, lane = self._place(s, lane)
-            ts.vehicle.add(f"bg{k}", route, typeID=BG_TYPE, departPos=f"{pos:.2f}", departLane=str(lane),
-                           departSpeed="max")
-
-    def _lane_of_offset(self, e: float) -> int:
-        lane = int((e + self.track.width / 2) // self.track.lane_width)
-        return min(max(lane, 0), self.track.lanes - 1)
+            out.append(veh(f"bg{k}", BG_TYPE, s, lane, OTHER_LENGTH_M, "max", True))
+        return out
 
     def _background_slots(self, taken: list[tuple[float, int]]) -> list[tuple[float, int]]:
         """Seeded start slots (arc length [m], lane) for the background cars, evenly spread per lane.

@@ -66,7 +66,11 @@ def _sanitise(cmd: float) -> tuple[float, bool]:
 
 
 class World:
-    """One scenario's co-simulation. ``ego_by_sumo``: SUMO's driver moves the ego (the ``sumo`` controller)."""
+    """One scenario's co-simulation.
+
+    ``ego_by_sumo``: SUMO's driver moves the ego (the ``sumo`` controller); ``range_finders=False`` skips the
+    19 track rays (NaN in the sensors) for controllers that never read them; ``focus`` adds the 5 focus rays.
+    """
 
     def __init__(
         self,
@@ -112,8 +116,10 @@ class World:
         self._s_prev = self._s0
         self._progress = 0.0
         if not self.ego_by_sumo:
-            self.session.move_ego(x, y, heading, scn.ego.speed_mps)
-            self.session.step()
+            # the others were inserted and move during the next step: the ego coasts through it with them
+            self.state = dynamics.step(self.params, self.state, 0.0, 0.0, self.dt)
+            self.session.move_ego(self.state.x, self.state.y, self.state.yaw, self.state.speed)
+        self.session.step()
         self.snapshot = self._observe(0.0, 0.0, False, ())
         return self.snapshot
 
@@ -154,7 +160,7 @@ class World:
         if self.range_finders:
             rays = tr.range_finders(st.x, st.y, st.yaw, self._angles, SENSOR_RANGE_M, s_hint=proj.s)
         else:
-            rays = np.full(len(self._angles), SENSOR_RANGE_M)
+            rays = np.full(len(self._angles), np.nan)  # not computed: the controller does not read them
         focus = (
             tr.range_finders(st.x, st.y, st.yaw, self._focus_angles, SENSOR_RANGE_M, s_hint=proj.s)
             if self.focus
