@@ -1,16 +1,118 @@
-"""The built-in controllers, registered by name for the episode and batch runners."""
+"""The built-in controllers, registered by name for the episode and batch runners.
+
+* ``fusion``: the paper's method, ``delta = alpha*delta_l + beta*delta_f + lambda*delta_p`` (same for tau);
+* ``ddpg``: the shipped policy alone (delta_l, tau_l);
+* ``apf_tracking``: the two safety controllers without the policy (beta = lambda = 0.5);
+* ``tracking``: path tracking alone (delta_p, tau_p);
+* ``sumo``: SUMO's own driver models (registered in :mod:`agents.registry`).
+"""
 
 from __future__ import annotations
 
-from agents.base import Controller
+from pathlib import Path
+
+from agents.apf import PAPER_APF, APFParams, apf_paper
+from agents.base import Command, Controller
+from agents.ddpg import CheckpointError, DDPGController, load_checkpoint
+from agents.fusion import PAPER_WEIGHTS, FusionWeights, fuse
 from agents.registry import ControllerContext, register
 from agents.tracking import PathTrackingController
+from cosim.observation import layout_flags, observation_vector
+from cosim.sensors import TorcsSensors
 
 MPS_TO_KMH = 3.6
+POLICY_DIR = Path(__file__).resolve().parent / "policies"
+DEFAULT_POLICY = POLICY_DIR / "ddpg_oval.pt"
+
+
+def load_policy(path: str | Path | None = None) -> DDPGController:
+    """The DDPG controller of a checkpoint (default: the shipped policy), its observation built to match."""
+    path = Path(path) if path else DEFAULT_POLICY
+    if not path.exists():
+        raise CheckpointError(f"{path}: no such checkpoint (train one with `cosim train`, or pass --policy)")
+    policy, meta = load_checkpoint(path)
+    try:
+        focus, opponents = layout_flags(tuple(meta.obs_layout))
+    except ValueError as exc:
+        raise CheckpointError(f"{path}: obs_layout: {exc}") from None
+
+    def obs_fn(s: TorcsSensors):  # noqa: ANN202 - numpy array
+        return observation_vector(s, focus, opponents)
+
+    return DDPGController(policy, obs_fn)
+
+
+def tracking_for(ctx: ControllerContext) -> PathTrackingController:
+    """Path tracking cruising at the context's target speed; it slows by the target per unit of steer."""
+    target = ctx.target_speed_mps * MPS_TO_KMH
+    from dataclasses import replace
+
+    from agents.tracking import PAPER_TRACKING
+
+    return PathTrackingController(replace(PAPER_TRACKING, target_speed_kmh=target, steer_slowdown_kmh=target))
+
+
+class FusionController:
+    """The fused controller: the policy, the APF and path tracking blended with weights (alpha, beta, lambda).
+
+    Every term is kept in the command's components (the paper's Figure 5). With ``authors_throttle`` the
+    path-tracking speed rule integrates from the fused command actually applied, as in the authors' code
+    (used by ``fusion``); without it tau_p integrates its own previous value (used by ``apf_tracking``,
+    where feeding back a command half made of tau_p would let the throttle decay towards zero).
+    """
+
+    drives_in_sumo = False
+    needs_range_finders = True
+
+    def __init__(self, name: str, policy: DDPGController | None, tracking: PathTrackingController,
+                 weights: FusionWeights, apf: APFParams = PAPER_APF, authors_throttle: bool = True) -> None:
+        self.name, self.policy, self.tracking, self.weights, self.apf = name, policy, tracking, weights, apf
+        self.authors_throttle = authors_throttle
+        if policy is None and weights.alpha != 0.0:
+            raise ValueError("a fusion without a policy needs alpha = 0")
+        self.needs_range_finders = policy is not None
+
+    def reset(self, seed: int | None = None) -> None:
+        self.tracking.reset(seed)
+        if self.policy is not None:
+            self.policy.reset(seed)
+
+    def act(self, sensors: TorcsSensors) -> Command:
+        if self.policy is not None:
+            lc = self.policy.act(sensors).components
+            delta_l, tau_l, bad_obs = lc["delta_l"], lc["tau_l"], lc.get("invalid_obs", 0.0)
+        else:
+            delta_l, tau_l, bad_obs = 0.0, 0.0, 0.0
+        f = apf_paper(sensors.opponents, self.apf)
+        p = self.tracking.act(sensors)
+        cmd = fuse(delta_l, tau_l, f.delta_f, f.tau_f, p.components["delta_p"], p.components["tau_p"], self.weights)
+        if self.authors_throttle:
+            self.tracking.observe_applied(cmd.steer, cmd.accel)
+        comps = dict(cmd.components)
+        comps["invalid_input"] = max(comps.get("invalid_input", 0.0), bad_obs, float(f.invalid))
+        comps["apf_vehicles"] = float(f.n_vehicles)
+        return Command(cmd.steer, cmd.accel, comps)
+
+
+@register("fusion", "the paper's method: DDPG + APF + path tracking, alpha=0.4 beta=0.3 lambda=0.3")
+def make_fusion(ctx: ControllerContext) -> Controller:
+    return FusionController("fusion", load_policy(ctx.policy_path), tracking_for(ctx), PAPER_WEIGHTS)
+
+
+@register("ddpg", "the shipped DDPG policy alone")
+def make_ddpg(ctx: ControllerContext) -> Controller:
+    return load_policy(ctx.policy_path)
+
+
+@register("apf_tracking", "APF + path tracking without the policy (beta = lambda = 0.5)")
+def make_apf_tracking(ctx: ControllerContext) -> Controller:
+    return FusionController(
+        "apf_tracking", None, tracking_for(ctx), FusionWeights(0.0, 0.5, 0.5), authors_throttle=False
+    )
 
 
 @register("tracking", "the paper's path-tracking controller alone (delta_p, tau_p)")
 def make_tracking(ctx: ControllerContext) -> Controller:
-    ctrl = PathTrackingController(target_speed_kmh=ctx.target_speed_mps * MPS_TO_KMH)
+    ctrl = tracking_for(ctx)
     ctrl.needs_range_finders = False  # type: ignore[attr-defined]
     return ctrl

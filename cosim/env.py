@@ -100,7 +100,8 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         return self._obs(snap), float(reward), terminated, truncated, info
 
     def _obs(self, snap: Snapshot) -> np.ndarray:
-        return observation_vector(snap.sensors, self.focus, self.opponents)
+        obs = observation_vector(snap.sensors, self.focus, self.opponents)
+        return np.nan_to_num(obs, nan=0.0, posinf=1.0, neginf=-1.0)
 
     @staticmethod
     def _info(snap: Snapshot) -> dict[str, Any]:

@@ -57,9 +57,17 @@ def observation_vector(s: TorcsSensors, focus: bool = False, opponents: bool = F
         parts.append(f / SCALES["focus"])
     if opponents:
         parts.append(s.opponents / SCALES["opponents"])
-    out = np.concatenate(parts).astype(np.float32)
-    np.nan_to_num(out, copy=False, nan=0.0, posinf=1.0, neginf=-1.0)
-    return out
+    return np.concatenate(parts).astype(np.float32)
+
+
+def layout_flags(layout: tuple[str, ...]) -> tuple[bool, bool]:
+    """(focus, opponents) of a known layout; ValueError naming the first entry that differs otherwise."""
+    focus, opponents = "focus_0" in layout, "opponents_0" in layout
+    expected = observation_layout(focus, opponents)
+    if tuple(layout) != expected:
+        diff = next((f"{a!r} != {b!r}" for a, b in zip(layout, expected, strict=False) if a != b), "length")
+        raise ValueError(f"unknown observation layout ({len(layout)} entries; first difference: {diff})")
+    return focus, opponents
 
 
 def normalisation() -> dict[str, float]:
