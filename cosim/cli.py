@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -22,12 +22,6 @@ def _bad_input_types() -> tuple[type[BaseException], ...]:
     from cosim.tracks import TrackError
 
     types: list[type[BaseException]] = [ScenarioError, TrackError, CheckpointError, KeyError, FileNotFoundError]
-    try:
-        from cosim.suites import SuiteError
-
-        types.append(SuiteError)
-    except ImportError:
-        pass
     return tuple(types)
 
 
@@ -61,8 +55,8 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from cosim.scenario import check_against_track, load_scenario
     from cosim.dynamics import VehicleParams
+    from cosim.scenario import check_against_track, load_scenario
     from cosim.tracks import load_track
 
     for name in args.scenarios:
@@ -98,25 +92,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check", help="validate scenario files against their tracks")
     p.add_argument("scenarios", nargs="+")
     p.set_defaults(func=cmd_check)
-    for register in _EXTRA_COMMANDS:
-        register(sub)
+    # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
     return parser
 
 
-_EXTRA_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = []
-
-
-def _load_extra_commands() -> None:
-    for mod in ("cosim.train_cli", "cosim.batch_cli"):
-        try:
-            m = __import__(mod, fromlist=["register"])
-        except ImportError:
-            continue
-        _EXTRA_COMMANDS.append(m.register)
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    _load_extra_commands()
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

@@ -26,6 +26,7 @@ from cosim.world import Snapshot, World
 
 REWARD_SCALE_KMH = 150.0
 NO_PROGRESS_KMH = 5.0
+OBS_BOUND = 10.0  # normalised observations are clipped to [-10, 10] (in range they are within about [-1, 3])
 
 
 class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
@@ -52,7 +53,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
             raise ValueError(f"render_mode {render_mode!r} not supported (only 'rgb_array')")
         self.render_mode = render_mode
         self.layout = observation_layout(focus, opponents)
-        self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(len(self.layout),), dtype=np.float32)
+        self.observation_space = gym.spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(len(self.layout),), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         self.world: World | None = None
         self._snap: Snapshot | None = None
@@ -101,7 +102,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def _obs(self, snap: Snapshot) -> np.ndarray:
         obs = observation_vector(snap.sensors, self.focus, self.opponents)
-        return np.nan_to_num(obs, nan=0.0, posinf=1.0, neginf=-1.0)
+        return np.clip(np.nan_to_num(obs, nan=0.0, posinf=OBS_BOUND, neginf=-OBS_BOUND), -OBS_BOUND, OBS_BOUND)
 
     @staticmethod
     def _info(snap: Snapshot) -> dict[str, Any]:
