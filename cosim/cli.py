@@ -92,6 +92,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check", help="validate scenario files against their tracks")
     p.add_argument("scenarios", nargs="+")
     p.set_defaults(func=cmd_check)
+    from agents.train import add_train_command
+    add_train_command(sub)
     # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
     return parser
 

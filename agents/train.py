@@ -1,0 +1,503 @@
+"""Train the DDPG driving policy on an empty looped track (``cosim train``); readable top to bottom.
+
+The learner (:mod:`agents.ddpg`) keeps the paper's hyperparameters (400-300 MLPs, actor lr 1e-4, critic lr
+1e-3 with L2 0.01, gamma 0.99, batch 64, tau 0.001, buffer 1e5, OU theta 0.15 sigma 0.2). The loop:
+
+1. reset the env (``cosim/LoopTrack-v0``, empty track) with a per-episode seed derived from ``cfg.seed``;
+2. choose ``a = clip(mu(s) + eps * (OU + throttle bias), -1, 1)``; during the first ``random_steps``
+   steps the actor is not used: ``a = clip(OU + throttle bias)`` (pure exploration);
+3. step the env, store ``(s, a, r, s', terminated)`` (a time-limit truncation is stored with done = 0);
+4. every env step do ``updates_per_step`` learner updates (fractional values accumulate) once the buffer
+   holds ``learning_starts`` transitions;
+5. every ``eval_every`` steps drive one greedy episode (no noise) on the training track from its
+   scenario start and record laps, off-road and mean speed; the first time the policy completes a lap
+   without leaving the road, the training wall time is recorded (``first_clean_lap_wall_s``);
+6. checkpoint (learner, atomically) every ``checkpoint_every`` steps and at the end; the best greedy
+   evaluation so far is kept as ``best.pt``.
+
+Deviations from the paper, all for training speed on a 2-core CPU (the paper trained 13 h in TORCS), each a
+:class:`TrainConfig` field so that it can be switched off:
+
+* ``random_start``: episodes start at a uniformly random position along the loop (more varied states
+  per wall-clock second than always starting on the same straight);
+* ``episode_s``: training episodes are cut (truncated, bootstrapped) after this many simulated seconds;
+* ``random_steps``: an initial phase of pure OU exploration with a throttle bias, before the actor acts;
+* ``throttle_bias`` / ``brake_prob``: the exploration noise on the accel action has a positive mean
+  (gym_torcs DDPG examples of the authors' era bias the throttle noise towards 0.5), and with probability
+  ``brake_prob`` per episode-step block the bias flips to a brake for ``brake_block`` steps (the
+  "stochastic brake" of those examples), so the critic sees braking too;
+* ``eps_start`` -> ``eps_end`` over ``eps_decay_steps``: the exploration noise scale decays linearly;
+* ``updates_per_step``: learner updates per env step (the paper: 1).
+
+The training log (Parquet, one file) holds three kinds of rows, told apart by ``kind``:
+
+* ``episode``: return, length, laps, progress, termination reason, off-road flag, wall time;
+* ``window`` (every ``log_every`` env steps): mean Q of the sampled batches (``q_mean``, the paper's
+  Figure 4 "average Q"), critic and actor loss, updates/s and env steps/s over the window, and the share of
+  wall time spent in the environment and in learning;
+* ``eval``: greedy return, laps, mean speed, clean-lap flag.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import os
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import torch
+
+from agents.ddpg import (
+    DDPG,
+    CheckpointMetadata,
+    DDPGConfig,
+    OrnsteinUhlenbeckNoise,
+    load_learner,
+    save_checkpoint,
+    set_num_threads,
+)
+from cosim import __version__ as COSIM_VERSION
+from cosim.env import LoopTrackEnv
+from cosim.observation import normalisation, observation_layout
+
+LOG_NAME = "log.parquet"
+CKPT_NAME = "checkpoint.pt"
+BEST_NAME = "best.pt"
+FINAL_NAME = "final.pt"
+SUMMARY_NAME = "summary.json"
+
+
+# --------------------------------------------------------------------------------------------- config
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything a training run depends on (with the seed, it fixes the run)."""
+
+    track: str = "oval_empty"
+    """Training scenario (an empty-track scenario name or .toml path)."""
+    steps: int = 100_000
+    """Total env steps (control steps of the scenario's step length, 0.1 s) to train for."""
+    seed: int = 0
+    """Seeds torch, numpy, the replay buffer, the OU noise and every env reset."""
+    random_start: bool = True
+    """Start each training episode at a uniformly random position along the loop (deviation, for speed)."""
+    episode_s: float = 60.0
+    """Cut training episodes after this many simulated seconds (truncation, bootstrapped); 0 = the scenario's
+    duration (deviation, for speed)."""
+    random_steps: int = 3_000
+    """Initial steps of pure exploration (OU + throttle bias, actor unused)."""
+    learning_starts: int = 1_000
+    """Transitions in the buffer before the first update (also after a resume: the buffer is not saved)."""
+    updates_per_step: float = 1.0
+    """Learner updates per env step (the paper: 1); fractional values accumulate."""
+    throttle_bias: float = 0.4
+    """Mean added to the accel exploration noise (scaled by eps like the noise)."""
+    brake_prob: float = 0.02
+    """Per step, probability to start a brake block (the bias becomes -throttle_bias)."""
+    brake_block: int = 10
+    """Length of a brake block in steps."""
+    eps_start: float = 1.0
+    """Exploration noise scale at the start."""
+    eps_end: float = 0.1
+    """Exploration noise scale after ``eps_decay_steps``."""
+    eps_decay_steps: int = 60_000
+    """Steps over which the noise scale decays linearly."""
+    eval_every: int = 5_000
+    """Env steps between greedy evaluations (0 = only at the end)."""
+    eval_duration_s: float = 0.0
+    """Simulated length of an evaluation episode; 0 = the scenario's duration."""
+    log_every: int = 1_000
+    """Env steps per logged update window."""
+    checkpoint_every: int = 10_000
+    """Env steps between learner checkpoints (always one at the end)."""
+    num_threads: int = 1
+    """torch intra-op threads (1 is fastest for 400-300 MLPs with batch 64 on this CPU)."""
+    progress: bool = True
+    """Show a tqdm progress bar."""
+    ddpg: dict[str, Any] = dataclasses.field(default_factory=dict)
+    """Overrides of :class:`agents.ddpg.DDPGConfig` (empty = the paper's hyperparameters)."""
+
+    def __post_init__(self) -> None:
+        if self.steps < 0:
+            raise ValueError(f"TrainConfig.steps must be >= 0, got {self.steps}")
+        if self.updates_per_step < 0:
+            raise ValueError(f"TrainConfig.updates_per_step must be >= 0, got {self.updates_per_step}")
+        DDPGConfig.from_dict(self.ddpg)  # fails early on unknown keys
+
+    def ddpg_config(self) -> DDPGConfig:
+        d = {"seed": self.seed, "learning_starts": self.learning_starts, **self.ddpg}
+        return DDPGConfig.from_dict(d)
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    """What a run produced."""
+
+    steps: int
+    updates: int
+    wall_s: float
+    checkpoint: Path
+    best_checkpoint: Path | None
+    log_path: Path
+    first_clean_lap_wall_s: float | None
+    first_clean_lap_step: int | None
+    updates_per_s: float
+    env_share: float
+    learn_share: float
+    last_eval: dict[str, Any]
+    best_eval: dict[str, Any]
+
+
+# --------------------------------------------------------------------------------------------- helpers
+def code_version() -> str:
+    """``cosim.__version__`` plus the git commit (and ``-dirty``) when available."""
+    root = Path(__file__).resolve().parent.parent
+    try:
+        commit = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=root, capture_output=True,
+                                text=True, timeout=5, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                               capture_output=True, text=True, timeout=5, check=True).stdout.strip()
+        return f"{COSIM_VERSION}+g{commit}{'-dirty' if dirty else ''}"
+    except (OSError, subprocess.SubprocessError):
+        return COSIM_VERSION
+
+
+def _write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        df.to_parquet(tmp, index=False)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _write_json_atomic(obj: Any, path: Path) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    with os.fdopen(fd, "w") as f:
+        json.dump(obj, f, indent=2, default=str)
+    os.replace(tmp, path)
+
+
+def _episode_seed(seed: int, episode: int) -> int:
+    return (int(seed) * 1_000_003 + int(episode) * 7_919 + 17) % (2**31 - 1)
+
+
+def evaluate(learner_or_policy: Any, track: str, seed: int = 0, duration_s: float = 0.0) -> dict[str, Any]:
+    """One greedy episode (no noise) from the scenario's start: return, laps, clean lap, mean speed.
+
+    ``clean_lap``: at least one lap was completed before the car first left the road (an off-road ends the
+    episode, so ``laps >= 1`` at the end means the first lap was clean).
+    """
+    env = LoopTrackEnv(track, random_start=False)
+    if duration_s > 0:
+        env.scenario = env.scenario.with_overrides(duration_s=duration_s)
+    policy = learner_or_policy.act if isinstance(learner_or_policy, DDPG) else learner_or_policy
+    try:
+        obs, info = env.reset(seed=seed)
+        ret, n, speed_sum, term = 0.0, 0, 0.0, ""
+        while True:
+            obs, r, terminated, truncated, info = env.step(policy(obs))
+            ret += r
+            n += 1
+            speed_sum += info["speedX"] / 3.6
+            if terminated or truncated:
+                term = info["termination"] if terminated else "time_limit"
+                break
+    finally:
+        env.close()
+    laps = float(info["laps"])
+    return {"eval_return": ret, "eval_length": n, "eval_laps": laps, "eval_termination": term,
+            "eval_offroad": "offroad" in term, "eval_speed_mean_mps": speed_sum / max(n, 1),
+            "clean_lap": laps >= 1.0}
+
+
+def _eval_score(e: dict[str, Any]) -> tuple[float, float]:
+    """Order evaluations: clean laps first (whole laps before any off-road), then return."""
+    return (math.floor(e["eval_laps"]), e["eval_return"])
+
+
+# --------------------------------------------------------------------------------------------- exploration
+class Exploration:
+    """``eps * (OU noise + bias)``: the paper's OU process plus a throttle bias with random brake blocks."""
+
+    def __init__(self, cfg: TrainConfig, ddpg_cfg: DDPGConfig, rng: np.random.Generator) -> None:
+        self.cfg = cfg
+        self.rng = rng
+        self.ou = OrnsteinUhlenbeckNoise(ddpg_cfg.action_dim, ddpg_cfg.ou_theta, ddpg_cfg.ou_sigma,
+                                         ddpg_cfg.ou_mu, ddpg_cfg.ou_dt, seed=int(rng.integers(2**31 - 1)))
+        self.brake_left = 0
+
+    def reset(self) -> None:
+        self.ou.reset()
+        self.brake_left = 0
+
+    def eps(self, step: int) -> float:
+        c = self.cfg
+        if c.eps_decay_steps <= 0:
+            return c.eps_end
+        frac = min(1.0, step / c.eps_decay_steps)
+        return c.eps_start + frac * (c.eps_end - c.eps_start)
+
+    def sample(self, step: int) -> np.ndarray:
+        n = self.ou.sample()
+        if self.brake_left > 0:
+            self.brake_left -= 1
+            bias = -self.cfg.throttle_bias
+        else:
+            if self.rng.random() < self.cfg.brake_prob:
+                self.brake_left = self.cfg.brake_block
+            bias = self.cfg.throttle_bias
+        n[1] += bias
+        return (self.eps(step) * n).astype(np.float32)
+
+
+# --------------------------------------------------------------------------------------------- training
+def _metadata(cfg: TrainConfig, learner: DDPG, step: int, extra: dict[str, Any]) -> CheckpointMetadata:
+    return CheckpointMetadata(
+        obs_layout=observation_layout(), obs_normalisation=normalisation(),
+        hyperparameters=learner.config.to_dict(), training_track=cfg.track, seed=cfg.seed, steps=step,
+        code_version=code_version(), extra={"train_config": cfg.to_dict(), **extra},
+    )
+
+
+def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResult:
+    """Train for ``cfg.steps`` env steps in total (a resume continues the count); write into ``out``.
+
+    ``out`` receives ``checkpoint.pt`` (learner, latest), ``final.pt`` (learner at the end), ``best.pt``
+    (best greedy evaluation), ``log.parquet`` and ``summary.json``.
+    """
+    from tqdm import tqdm
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    set_num_threads(cfg.num_threads)
+
+    rows: list[dict[str, Any]] = []
+    step, wall_offset, episode = 0, 0.0, 0
+    first_clean: tuple[float, int] | None = None
+    best_eval: dict[str, Any] = {}
+    if resume is not None:
+        learner, meta = load_learner(resume, expected_obs_layout=observation_layout(), num_threads=cfg.num_threads)
+        step = int(meta.steps)
+        ex = meta.extra or {}
+        wall_offset = float(ex.get("wall_s", 0.0))
+        episode = int(ex.get("episodes", 0))
+        if ex.get("first_clean_lap_wall_s") is not None:
+            first_clean = (float(ex["first_clean_lap_wall_s"]), int(ex["first_clean_lap_step"]))
+        best_eval = dict(ex.get("best_eval") or {})
+        for log_path in (Path(resume).parent / LOG_NAME, out / LOG_NAME):
+            if log_path.is_file():
+                prev = pd.read_parquet(log_path)
+                rows = prev[prev["step"] <= step].to_dict("records")
+                break
+    else:
+        learner = DDPG(cfg.ddpg_config(), num_threads=cfg.num_threads)
+    # every random stream is seeded from (seed, step at which this run segment starts)
+    seg_seed = [int(cfg.seed), int(step)]
+    torch.manual_seed(int(np.random.SeedSequence(seg_seed).generate_state(1)[0]))
+    np.random.seed(int(np.random.SeedSequence(seg_seed + [1]).generate_state(1)[0]))
+    rng = np.random.default_rng(np.random.SeedSequence(seg_seed + [2]))
+    learner.buffer.rng = np.random.default_rng(np.random.SeedSequence(seg_seed + [3]))
+    explore = Exploration(cfg, learner.config, rng)
+
+    env = LoopTrackEnv(cfg.track, random_start=cfg.random_start)
+    if cfg.episode_s > 0:
+        env.scenario = env.scenario.with_overrides(duration_s=min(cfg.episode_s, env.scenario.duration_s))
+
+    t_start = time.perf_counter()
+    t_env = t_learn = 0.0
+    win = {"t0": t_start, "env": 0.0, "learn": 0.0, "steps": 0, "updates": 0, "q": [], "cl": [], "al": []}
+    update_credit = 0.0
+    last_eval: dict[str, Any] = {}
+    ckpt_path, best_path, log_path = out / CKPT_NAME, out / BEST_NAME, out / LOG_NAME
+
+    def wall() -> float:
+        return wall_offset + time.perf_counter() - t_start
+
+    def extra() -> dict[str, Any]:
+        return {"wall_s": wall(), "episodes": episode, "updates": learner.updates,
+                "first_clean_lap_wall_s": first_clean[0] if first_clean else None,
+                "first_clean_lap_step": first_clean[1] if first_clean else None,
+                "best_eval": best_eval, "last_eval": last_eval,
+                "env_time_s": t_env, "learn_time_s": t_learn}
+
+    def checkpoint(path: Path) -> None:
+        save_checkpoint(path, learner, _metadata(cfg, learner, step, extra()))
+        _write_parquet_atomic(pd.DataFrame(rows), log_path)
+
+    def run_eval() -> None:
+        nonlocal first_clean, best_eval, last_eval
+        e = evaluate(learner, cfg.track, seed=cfg.seed, duration_s=cfg.eval_duration_s)
+        w = wall()
+        if e["clean_lap"] and first_clean is None:
+            first_clean = (w, step)
+        last_eval = e
+        rows.append({"kind": "eval", "step": step, "wall_s": w, "updates": learner.updates, **e})
+        if not best_eval or _eval_score(e) > _eval_score(best_eval):
+            best_eval = {**e, "step": step, "wall_s": w}
+            save_checkpoint(best_path, learner, _metadata(cfg, learner, step, extra()))
+
+    bar = tqdm(total=cfg.steps, initial=min(step, cfg.steps), disable=not cfg.progress, unit="step",
+               dynamic_ncols=True, mininterval=2.0)
+    t0 = time.perf_counter()
+    obs, _info = env.reset(seed=_episode_seed(cfg.seed, episode))
+    explore.reset()
+    t_env += time.perf_counter() - t0
+    ep_ret, ep_len, ep_t0 = 0.0, 0, wall()
+    try:
+        while step < cfg.steps:
+            # act
+            if step < cfg.random_steps:
+                action = np.clip(explore.sample(0), -1.0, 1.0)
+            else:
+                action = np.clip(learner.act(obs) + explore.sample(step), -1.0, 1.0)
+            # environment
+            t0 = time.perf_counter()
+            next_obs, reward, terminated, truncated, info = env.step(action)
+            dt = time.perf_counter() - t0
+            t_env += dt
+            win["env"] += dt
+            learner.observe(obs, action, reward, next_obs, terminated)
+            obs = next_obs
+            ep_ret += reward
+            ep_len += 1
+            step += 1
+            win["steps"] += 1
+            # learn
+            if learner.ready():
+                update_credit += cfg.updates_per_step
+                t0 = time.perf_counter()
+                while update_credit >= 1.0:
+                    update_credit -= 1.0
+                    m = learner.update()
+                    win["q"].append(m["q_mean"])
+                    win["cl"].append(m["critic_loss"])
+                    win["al"].append(m["actor_loss"])
+                    win["updates"] += 1
+                dt = time.perf_counter() - t0
+                t_learn += dt
+                win["learn"] += dt
+            # episode end
+            if terminated or truncated:
+                rows.append({"kind": "episode", "step": step, "wall_s": wall(), "updates": learner.updates,
+                             "episode": episode, "return": ep_ret, "length": ep_len, "laps": float(info["laps"]),
+                             "progress_m": float(info["progress_m"]),
+                             "termination": info["termination"] if terminated else "time_limit",
+                             "offroad": bool(info["offroad"]), "episode_wall_s": wall() - ep_t0})
+                episode += 1
+                t0 = time.perf_counter()
+                obs, _info = env.reset(seed=_episode_seed(cfg.seed, episode))
+                explore.reset()
+                dt = time.perf_counter() - t0
+                t_env += dt
+                win["env"] += dt
+                ep_ret, ep_len, ep_t0 = 0.0, 0, wall()
+            # update window
+            if step % cfg.log_every == 0:
+                now = time.perf_counter()
+                span = max(now - win["t0"], 1e-9)
+                rows.append({"kind": "window", "step": step, "wall_s": wall(), "updates": learner.updates,
+                             "q_mean": float(np.mean(win["q"])) if win["q"] else float("nan"),
+                             "critic_loss": float(np.mean(win["cl"])) if win["cl"] else float("nan"),
+                             "actor_loss": float(np.mean(win["al"])) if win["al"] else float("nan"),
+                             "updates_per_s": win["updates"] / span, "env_steps_per_s": win["steps"] / span,
+                             "learn_updates_per_s": win["updates"] / win["learn"] if win["learn"] else float("nan"),
+                             "env_share": win["env"] / span, "learn_share": win["learn"] / span,
+                             "eps": explore.eps(step)})
+                bar.set_postfix_str(
+                    f"Q {rows[-1]['q_mean']:.2f} ups {rows[-1]['updates_per_s']:.0f} ep {episode} "
+                    f"laps {last_eval.get('eval_laps', float('nan')):.2f}", refresh=False)
+                win = {"t0": now, "env": 0.0, "learn": 0.0, "steps": 0, "updates": 0, "q": [], "cl": [], "al": []}
+            if cfg.eval_every and step % cfg.eval_every == 0:
+                run_eval()
+            if cfg.checkpoint_every and step % cfg.checkpoint_every == 0:
+                checkpoint(ckpt_path)
+            bar.update(1)
+    finally:
+        bar.close()
+        env.close()
+    evaluated_now = any(r.get("kind") == "eval" and r.get("step") == step for r in rows[-3:])
+    if not evaluated_now:
+        run_eval()
+    checkpoint(ckpt_path)
+    checkpoint(out / FINAL_NAME)
+    seg_wall = time.perf_counter() - t_start
+    result = TrainResult(
+        steps=step, updates=learner.updates, wall_s=wall(), checkpoint=out / FINAL_NAME,
+        best_checkpoint=best_path if best_path.exists() else None, log_path=log_path,
+        first_clean_lap_wall_s=first_clean[0] if first_clean else None,
+        first_clean_lap_step=first_clean[1] if first_clean else None,
+        updates_per_s=(learner.updates / t_learn) if t_learn else float("nan"),
+        env_share=t_env / seg_wall if seg_wall else float("nan"),
+        learn_share=t_learn / seg_wall if seg_wall else float("nan"),
+        last_eval=last_eval, best_eval=best_eval,
+    )
+    _write_json_atomic({**dataclasses.asdict(result), "config": cfg.to_dict(), "code_version": code_version(),
+                        "segment_wall_s": seg_wall, "resumed_from": str(resume) if resume else None},
+                       out / SUMMARY_NAME)
+    return result
+
+
+# --------------------------------------------------------------------------------------------- CLI
+def cmd_train(args: argparse.Namespace) -> int:
+    ddpg_over = json.loads(args.ddpg) if args.ddpg else {}
+    cfg = TrainConfig(
+        track=args.track, steps=args.steps, seed=args.seed, random_start=not args.fixed_start,
+        episode_s=args.episode_s, random_steps=args.random_steps, learning_starts=args.learning_starts,
+        updates_per_step=args.updates_per_step, throttle_bias=args.throttle_bias, brake_prob=args.brake_prob,
+        eps_start=args.eps_start, eps_end=args.eps_end, eps_decay_steps=args.eps_decay_steps,
+        eval_every=args.eval_every, log_every=args.log_every, checkpoint_every=args.checkpoint_every,
+        num_threads=args.num_threads, progress=not args.no_progress, ddpg=ddpg_over,
+    )
+    res = train(cfg, Path(args.out), resume=Path(args.resume) if args.resume else None)
+    fc = f"{res.first_clean_lap_wall_s:.0f} s (step {res.first_clean_lap_step})" if res.first_clean_lap_wall_s \
+        is not None else "never"
+    print(f"steps {res.steps}  updates {res.updates}  wall {res.wall_s:.0f} s  updates/s {res.updates_per_s:.0f}  "
+          f"env share {res.env_share:.1%}  learn share {res.learn_share:.1%}  first clean lap {fc}")
+    print(f"last eval: {res.last_eval}")
+    print(f"best eval: {res.best_eval}")
+    print(f"wrote {res.checkpoint}, {res.best_checkpoint}, {res.log_path}")
+    return 0
+
+
+def add_train_command(sub: argparse._SubParsersAction) -> None:
+    """Register ``cosim train`` on the CLI's subparsers."""
+    d = TrainConfig()
+    p = sub.add_parser("train", help="train the DDPG policy on an empty looped track")
+    p.add_argument("--track", default=d.track, help="training scenario (default %(default)s)")
+    p.add_argument("--steps", type=int, default=d.steps, help="total env steps (default %(default)s)")
+    p.add_argument("--seed", type=int, default=d.seed)
+    p.add_argument("--out", type=Path, required=True, help="output folder (checkpoints, log.parquet)")
+    p.add_argument("--resume", type=Path, default=None, help="learner checkpoint to continue from")
+    p.add_argument("--fixed-start", action="store_true", help="always start at the scenario's start")
+    p.add_argument("--episode-s", type=float, default=d.episode_s, help="training episode cut [s], 0 = scenario's")
+    p.add_argument("--random-steps", type=int, default=d.random_steps)
+    p.add_argument("--learning-starts", type=int, default=d.learning_starts)
+    p.add_argument("--updates-per-step", type=float, default=d.updates_per_step)
+    p.add_argument("--throttle-bias", type=float, default=d.throttle_bias)
+    p.add_argument("--brake-prob", type=float, default=d.brake_prob)
+    p.add_argument("--eps-start", type=float, default=d.eps_start)
+    p.add_argument("--eps-end", type=float, default=d.eps_end)
+    p.add_argument("--eps-decay-steps", type=int, default=d.eps_decay_steps)
+    p.add_argument("--eval-every", type=int, default=d.eval_every)
+    p.add_argument("--log-every", type=int, default=d.log_every)
+    p.add_argument("--checkpoint-every", type=int, default=d.checkpoint_every)
+    p.add_argument("--num-threads", type=int, default=d.num_threads)
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--ddpg", default="", help='JSON overrides of DDPGConfig, e.g. \'{"batch_size": 64}\'')
+    p.set_defaults(func=cmd_train)

@@ -1,0 +1,196 @@
+"""Batch suites: TOML files in ``sumo_scenarios/suites/`` naming scenarios, controllers and seeds.
+
+A suite file::
+
+    description = "the paper's four scenes"     # optional
+    scenarios = ["paper_a_empty_curve", "paper_b_far_opponent"]
+    controllers = ["fusion", "tracking"]
+    seeds = "0-9"                                 # or [0, 3, 5], or "0,3,5-7", or 4
+    duration_s = 30.0                             # optional: overrides every scenario's duration
+
+Scenario and controller names are checked when the suite is loaded (a missing scenario file, an unknown
+controller, an unknown key or a wrong type raise :class:`SuiteError`, one line "file: field: reason").
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from cosim.scenario import SCENARIO_DIR, ScenarioError, load_scenario, read_toml
+
+SUITE_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "suites"
+SUITE_KEYS = ("description", "scenarios", "controllers", "seeds", "duration_s")
+
+
+class SuiteError(ScenarioError):
+    """A suite file (or a ``--seeds`` / ``--controllers`` argument) is wrong: "file: field: reason".
+
+    A subclass of :class:`~cosim.scenario.ScenarioError` and so of ``ValueError``; the CLI prints it as one
+    line and exits with status 2.
+    """
+
+
+@dataclass(frozen=True)
+class Suite:
+    """A validated suite: what to run (every scenario x controller x seed)."""
+
+    name: str
+    scenarios: tuple[str, ...]
+    controllers: tuple[str, ...]
+    seeds: tuple[int, ...]
+    duration_s: float | None = None
+    description: str = ""
+    source: str = ""
+
+    @property
+    def n_runs(self) -> int:
+        return len(self.scenarios) * len(self.controllers) * len(self.seeds)
+
+
+def parse_seeds(spec: str | int | Sequence[int], *, source: str = "--seeds", field: str = "seeds") -> list[int]:
+    """Seeds from ``"0-19"``, ``"0,3,5-7"``, an int or a list of ints (order kept, duplicates dropped)."""
+    out: list[int] = []
+
+    def bad(reason: str) -> SuiteError:
+        return SuiteError(source, field, reason)
+
+    if isinstance(spec, bool):
+        raise bad(f"expected a seed range like '0-19' or a list of seeds (got {spec!r})")
+    if isinstance(spec, int):
+        items: list[int] = [spec]
+    elif isinstance(spec, str):
+        items = []
+        text = spec.strip()
+        if not text:
+            raise bad("empty seed list")
+        for part in text.split(","):
+            part = part.strip()
+            lo_s, sep, hi_s = part.partition("-")
+            try:
+                if sep:
+                    lo, hi = int(lo_s), int(hi_s)
+                    if hi < lo:
+                        raise bad(f"range {part!r} ends before it starts")
+                    items.extend(range(lo, hi + 1))
+                else:
+                    items.append(int(part))
+            except ValueError:
+                raise bad(f"{part!r} is not a seed or a range like 0-19 (in {spec!r})") from None
+    elif isinstance(spec, Sequence):
+        items = []
+        for i, v in enumerate(spec):
+            if isinstance(v, bool) or not isinstance(v, int):
+                raise SuiteError(source, f"{field}[{i}]", f"expected an integer seed (got {v!r})")
+            items.append(v)
+        if not items:
+            raise bad("empty seed list")
+    else:
+        raise bad(f"expected a seed range like '0-19' or a list of seeds (got {spec!r})")
+    for v in items:
+        if v < 0 or v > 2**31 - 1:
+            raise bad(f"seed {v} out of range [0, 2147483647]")
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def parse_names(spec: str, *, source: str = "--controllers", field: str = "controllers") -> list[str]:
+    """``"a,b"`` -> ``["a", "b"]`` (blank entries rejected)."""
+    names = [s.strip() for s in spec.split(",")]
+    if not spec.strip() or any(not n for n in names):
+        raise SuiteError(source, field, f"expected a comma-separated list of names (got {spec!r})")
+    return list(dict.fromkeys(names))
+
+
+def check_controllers(names: Iterable[str], *, source: str, field: str = "controllers") -> None:
+    from agents.registry import controller_names
+
+    known = controller_names()
+    for i, name in enumerate(names):
+        if name not in known:
+            raise SuiteError(source, f"{field}[{i}]", f"unknown controller {name!r}; known: {', '.join(known)}")
+
+
+def check_scenarios(names: Iterable[str], *, source: str, field: str = "scenarios") -> None:
+    """Every scenario must exist and load (a broken scenario file raises its own ScenarioError)."""
+    for i, name in enumerate(names):
+        p = Path(name)
+        path = p if (p.suffix == ".toml" or p.exists()) else SCENARIO_DIR / f"{name}.toml"
+        if not path.is_file():
+            raise SuiteError(source, f"{field}[{i}]", f"unknown scenario {name!r} (no file {path})")
+        load_scenario(path)
+
+
+def suite_path(name_or_path: str | Path) -> Path:
+    p = Path(name_or_path)
+    if p.suffix == ".toml" or p.exists():
+        return p
+    return SUITE_DIR / f"{name_or_path}.toml"
+
+
+def is_suite(name_or_path: str | Path) -> bool:
+    """True for a bundled suite name or a .toml file with a ``scenarios`` list (else it is a scenario)."""
+    p = suite_path(name_or_path)
+    if not p.is_file():
+        return False
+    if p.resolve().parent == SUITE_DIR.resolve():
+        return True
+    try:
+        return "scenarios" in read_toml(p)
+    except ScenarioError:
+        return False
+
+
+def _str_list(data: dict, key: str, src: str) -> list[str]:
+    v = data[key]
+    if not isinstance(v, list) or not v:
+        raise SuiteError(src, key, f"expected a non-empty list of names (got {v!r})")
+    for i, item in enumerate(v):
+        if not isinstance(item, str) or not item.strip():
+            raise SuiteError(src, f"{key}[{i}]", f"expected a name (got {item!r})")
+    if len(set(v)) != len(v):
+        dup = next(x for x in v if v.count(x) > 1)
+        raise SuiteError(src, key, f"{dup!r} is listed twice")
+    return list(v)
+
+
+def load_suite(name_or_path: str | Path, *, check_names: bool = True) -> Suite:
+    """Load and validate a suite (a bundled name like ``paper`` or a path to a .toml file)."""
+    path = suite_path(name_or_path)
+    src = str(path)
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in SUITE_DIR.glob("*.toml")))
+        raise SuiteError(src, "(file)", f"no such suite (bundled suites: {known})")
+    try:
+        data = read_toml(path)
+    except ScenarioError as exc:
+        raise SuiteError(exc.file, exc.field, exc.reason) from None
+    for key in data:
+        if key not in SUITE_KEYS:
+            raise SuiteError(src, key, f"unknown key (allowed: {', '.join(SUITE_KEYS)})")
+    for key in ("scenarios", "controllers", "seeds"):
+        if key not in data:
+            raise SuiteError(src, key, "missing")
+    desc = data.get("description", "")
+    if not isinstance(desc, str):
+        raise SuiteError(src, "description", f"expected a string (got {desc!r})")
+    scenarios = _str_list(data, "scenarios", src)
+    controllers = _str_list(data, "controllers", src)
+    seeds = parse_seeds(data["seeds"], source=src, field="seeds")
+    dur = data.get("duration_s")
+    if dur is not None:
+        if isinstance(dur, bool) or not isinstance(dur, int | float) or not math.isfinite(dur) or dur <= 0:
+            raise SuiteError(src, "duration_s", f"expected a positive number of seconds (got {dur!r})")
+        dur = float(dur)
+    # relative scenario paths in a suite are taken relative to the suite file
+    scenarios = [
+        str((path.parent / s).resolve()) if s.endswith(".toml") and not Path(s).is_absolute() else s
+        for s in scenarios
+    ]
+    if check_names:
+        check_controllers(controllers, source=src)
+        check_scenarios(scenarios, source=src)
+    return Suite(path.stem, tuple(scenarios), tuple(controllers), tuple(seeds), dur, desc, src)
