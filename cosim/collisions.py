@@ -12,8 +12,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from cosim.session import Neighbours
 
 NO_GAP_M = 200.0  # nearest gap reported when no vehicle is in range [m]
@@ -94,29 +92,32 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
     the two half-diagonals plus ``exact_margin_m``; farther away the gap is the centre distance minus the
     two half-diagonals (a lower bound, off by at most a few metres at distances where it does not matter).
     ``ego_vx``/``ego_vy`` are world-frame velocities [m/s]. Time-to-collision is the gap divided by the
-    closing speed along the line of centres, over the vehicles closing in.
+    closing speed along the line of centres, over the vehicles closing in. Plain floats (see Neighbours).
     """
-    if len(nb) == 0:
-        return Contact((), NO_GAP_M, "", NO_TTC_S, ())
-    dx, dy = nb.x - ego.x, nb.y - ego.y
-    dist = np.hypot(dx, dy)
-    reach = 0.5 * (np.hypot(nb.length, nb.width) + math.hypot(ego.length, ego.width))
-    gaps = np.maximum(dist - reach, 0.0)
-    vx, vy = nb.speed * np.cos(nb.yaw), nb.speed * np.sin(nb.yaw)
-    rvx, rvy = vx - ego_vx, vy - ego_vy
     partners: list[str] = []
     rel: list[float] = []
-    for i in np.nonzero(dist <= reach + exact_margin_m)[0]:
-        other = Box(float(nb.x[i]), float(nb.y[i]), float(nb.yaw[i]), float(nb.length[i]), float(nb.width[i]))
-        gaps[i] = box_gap(ego, other)
-        if gaps[i] <= 0.0:
-            partners.append(nb.ids[i])
-            rel.append(float(math.hypot(rvx[i], rvy[i])))
-    closing = -(dx * rvx + dy * rvy) / np.maximum(dist, 1e-6)  # > 0 when approaching [m/s]
-    k = int(np.argmin(gaps))
-    approaching = closing > 1e-3
-    ttc = float(np.min(gaps[approaching] / closing[approaching])) if approaching.any() else NO_TTC_S
-    return Contact(tuple(partners), float(gaps[k]), nb.ids[k], ttc, tuple(rel))
+    best_gap, best_id, ttc = NO_GAP_M, "", NO_TTC_S
+    ego_half_diag = 0.5 * math.hypot(ego.length, ego.width)
+    cos, sin, hypot = math.cos, math.sin, math.hypot
+    for i, vid in enumerate(nb.ids):
+        ox, oy, oyaw, ospeed = nb.x[i], nb.y[i], nb.yaw[i], nb.speed[i]
+        dx, dy = ox - ego.x, oy - ego.y
+        dist = hypot(dx, dy)
+        reach = ego_half_diag + 0.5 * hypot(nb.length[i], nb.width[i])
+        rvx, rvy = ospeed * cos(oyaw) - ego_vx, ospeed * sin(oyaw) - ego_vy
+        if dist <= reach + exact_margin_m:
+            gap = box_gap(ego, Box(ox, oy, oyaw, nb.length[i], nb.width[i]))
+            if gap <= 0.0:
+                partners.append(vid)
+                rel.append(hypot(rvx, rvy))
+        else:
+            gap = dist - reach
+        if gap < best_gap:
+            best_gap, best_id = gap, vid
+        closing = -(dx * rvx + dy * rvy) / max(dist, 1e-6)  # > 0 when approaching [m/s]
+        if closing > 1e-3 and gap / closing < ttc:
+            ttc = gap / closing
+    return Contact(tuple(partners), best_gap, best_id, ttc, tuple(rel))
 
 
 @dataclass(frozen=True, slots=True)

@@ -16,6 +16,7 @@ Conventions (TORCS's, kept on purpose):
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -59,20 +60,26 @@ def wrap_angle(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
-def opponent_sectors(ego_x: float, ego_y: float, ego_yaw: float, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+def opponent_sectors(
+    ego_x: float, ego_y: float, ego_yaw: float, xs: Sequence[float], ys: Sequence[float]
+) -> np.ndarray:
     """TORCS's 36 opponent sectors [m] from other cars' centres (xs, ys) [m] around the ego's centre.
 
     As in scr_server's ObstacleSensors: ``bearing = atan2(other - ego)`` in degrees, ``car_angle = ego yaw -
     bearing`` normalised to (-180, 180], ``sector = floor((180 + car_angle) / 10)``, reading = the smallest
-    centre-to-centre distance in the sector, capped at 200 m.
+    centre-to-centre distance in the sector, capped at 200 m. Plain floats: for the 10-60 cars in range a
+    Python loop is several times faster than numpy on arrays this small.
     """
-    out = np.full(N_SECTORS, SENSOR_RANGE_M)
-    if len(xs) == 0:
-        return out
-    dx, dy = xs - ego_x, ys - ego_y
-    dist = np.hypot(dx, dy)
-    car_angle = math.degrees(ego_yaw) - np.degrees(np.arctan2(dy, dx))
-    car_angle = 180.0 - np.mod(180.0 - car_angle, 360.0)  # into (-180, 180]
-    sector = np.minimum(np.floor((180.0 + car_angle) / SECTOR_DEG).astype(np.int64), N_SECTORS - 1)
-    np.minimum.at(out, sector, np.minimum(dist, SENSOR_RANGE_M))
-    return out
+    out = [SENSOR_RANGE_M] * N_SECTORS
+    yaw_deg = math.degrees(ego_yaw)
+    for x, y in zip(xs, ys, strict=True):
+        dx, dy = x - ego_x, y - ego_y
+        d = math.hypot(dx, dy)
+        if not d < SENSOR_RANGE_M:  # also drops NaN positions
+            continue
+        car_angle = yaw_deg - math.degrees(math.atan2(dy, dx))
+        car_angle = 180.0 - (180.0 - car_angle) % 360.0  # into (-180, 180]
+        i = min(int((180.0 + car_angle) // SECTOR_DEG), N_SECTORS - 1)
+        if d < out[i]:
+            out[i] = d
+    return np.array(out)

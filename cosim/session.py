@@ -43,21 +43,21 @@ class SumoError(RuntimeError):
 class Neighbours:
     """Vehicles within the sensor range at one step; centre of each body, world frame.
 
-    ``x``, ``y`` [m]; ``yaw`` [rad] math convention; ``speed`` [m/s]; ``length``, ``width`` [m].
+    ``x``, ``y`` [m]; ``yaw`` [rad] math convention; ``speed`` [m/s]; ``length``, ``width`` [m]. Plain tuples
+    of floats: the per-step consumers loop over 10-60 vehicles, where Python floats beat small numpy arrays.
     """
 
     ids: tuple[str, ...]
-    x: np.ndarray
-    y: np.ndarray
-    yaw: np.ndarray
-    speed: np.ndarray
-    length: np.ndarray
-    width: np.ndarray
+    x: tuple[float, ...]
+    y: tuple[float, ...]
+    yaw: tuple[float, ...]
+    speed: tuple[float, ...]
+    length: tuple[float, ...]
+    width: tuple[float, ...]
 
     @staticmethod
     def empty() -> Neighbours:
-        z = np.zeros(0)
-        return Neighbours((), z, z, z, z, z, z)
+        return Neighbours((), (), (), (), (), (), ())
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -324,23 +324,25 @@ class SumoSession:
         if not res:
             return Neighbours.empty()
         c = self._const()
-        ids = tuple(res)
-        n = len(ids)
-        fx, fy, yaw, spd, ln, wd = (np.empty(n) for _ in range(6))
         p_, a_, s_ = c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED
-        for i, vid in enumerate(ids):
+        ids = tuple(res)
+        xs, ys, yaws, spd, lns, wds = [], [], [], [], [], []
+        sizes, cos, sin, rad = self._sizes, math.cos, math.sin, math.radians
+        for vid in ids:
             r = res[vid]
-            fx[i], fy[i] = r[p_]
-            yaw[i] = math.radians(90.0 - r[a_])
-            spd[i] = r[s_]
-            size = self._sizes.get(vid)
+            size = sizes.get(vid)
             if size is None:
-                size = (self.ts.vehicle.getLength(vid), self.ts.vehicle.getWidth(vid))
-                self._sizes[vid] = size
-            ln[i], wd[i] = size
-        cx = fx - 0.5 * ln * np.cos(yaw)
-        cy = fy - 0.5 * ln * np.sin(yaw)
-        return Neighbours(ids, cx, cy, yaw, spd, ln, wd)
+                size = sizes[vid] = (self.ts.vehicle.getLength(vid), self.ts.vehicle.getWidth(vid))
+            fx, fy = r[p_]
+            yaw = rad(90.0 - r[a_])
+            half = 0.5 * size[0]
+            xs.append(fx - half * cos(yaw))
+            ys.append(fy - half * sin(yaw))
+            yaws.append(yaw)
+            spd.append(r[s_])
+            lns.append(size[0])
+            wds.append(size[1])
+        return Neighbours(ids, tuple(xs), tuple(ys), tuple(yaws), tuple(spd), tuple(lns), tuple(wds))
 
     def sumo_collisions(self) -> list[str]:
         """SUMO's own collision report this step (partners of the ego); a cross-check only."""
