@@ -195,7 +195,9 @@ class SumoSession:
             raise
         except Exception as exc:
             raise self._fail("setting up the vehicles failed", exc) from None
-        self.time = self.ts.simulation.getTime()
+        self._t_start = self.ts.simulation.getTime()
+        self._steps = 0
+        self.time = self._t_start
 
     def _vehicles_xml(self) -> list[str]:
         """The ego, the named vehicles and the background cars as ``<vehicle>`` elements departing at 0.
@@ -304,7 +306,8 @@ class SumoSession:
             self.ts.simulationStep()
         except Exception as exc:
             raise self._fail(f"SUMO step at t={self.time:.1f} s failed", exc) from None
-        self.time += self.scenario.step_length_s
+        self._steps += 1  # time from a step count, not a running sum: no float drift over long runs
+        self.time = round(self._t_start + self._steps * self.scenario.step_length_s, 9)
 
     def ego_pose(self) -> tuple[float, float, float, float]:
         """The ego's centre (x, y) [m], yaw [rad] and speed [m/s] as SUMO has it."""

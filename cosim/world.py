@@ -37,7 +37,7 @@ MPS_TO_KMH = 3.6
 
 @dataclass(frozen=True, slots=True)
 class Snapshot:
-    """The world after one step. Times [s], distances [m], speeds [m/s] unless named otherwise."""
+    """The world after one step. Times [s] (episode time, 0 at reset), distances [m], speeds [m/s]."""
 
     time: float
     ego: dynamics.VehicleState
@@ -120,6 +120,7 @@ class World:
             self.state = dynamics.step(self.params, self.state, 0.0, 0.0, self.dt)
             self.session.move_ego(self.state.x, self.state.y, self.state.yaw, self.state.speed)
         self.session.step()
+        self._t0 = self.session.time  # episode time is 0 at the first snapshot
         self.snapshot = self._observe(0.0, 0.0, False, ())
         return self.snapshot
 
@@ -185,9 +186,10 @@ class World:
         ego_box = Box(st.x, st.y, st.yaw, self.params.length, self.params.width)
         contact = check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
         sumo_partners = self.session.sumo_collisions() if contact.partners else []
-        new_col, new_off = self.monitor.update(self.session.time, contact, sumo_partners, track_pos)
+        t = self.session.time - self._t0
+        new_col, new_off = self.monitor.update(t, contact, sumo_partners, track_pos)
         return Snapshot(
-            time=self.session.time,
+            time=t,
             ego=st,
             proj=proj,
             sensors=sensors,
@@ -208,7 +210,7 @@ class World:
         if not self._pending:
             return ()
         fired: list[str] = []
-        t = self.session.time
+        t = self.session.time - self._t0
         snap = self.snapshot
         keep = []
         for k, ev in self._pending:
