@@ -94,8 +94,38 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_check)
     from agents.train import add_train_command
     add_train_command(sub)
+    from cosim.batch import add_batch_commands
+    add_batch_commands(sub)
     # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
     return parser
+
+
+_LOOP_EDGE_REASONS = ("no normal edge", "does not lead to", "the loop needs")
+
+
+def _track_error_context(args: argparse.Namespace, exc: BaseException) -> str:
+    """"scenario file: field: " for a TrackError raised while `check` or `run` loaded a scenario's track.
+
+    The track loader knows the net, not the scenario that named it: find the first given scenario whose
+    track fails to load (cached, so cheap) and say which of its fields (``track`` or ``loop_edges``) is wrong.
+    """
+    from cosim.scenario import load_scenario
+    from cosim.tracks import TrackError, load_track
+
+    names = list(getattr(args, "scenarios", None) or [getattr(args, "scenario", None)])
+    for name in names:
+        if name is None:
+            continue
+        try:
+            scn = load_scenario(name)
+            load_track(scn.track, scn.loop_edges)
+        except TrackError:
+            field = "loop_edges" if scn.loop_edges is not None and any(
+                r in str(exc) for r in _LOOP_EDGE_REASONS) else "track"
+            return f"{scn.source or name}: {field}: "
+        except Exception:  # noqa: BLE001 - only looking for the culprit; the original error is reported
+            continue
+    return ""
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -104,7 +134,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args))
     except _bad_input_types() as exc:
+        from cosim.tracks import TrackError
+
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
+        if isinstance(exc, TrackError):
+            msg = _track_error_context(args, exc) + msg
+        msg = " ".join(str(msg).split())  # one line, even for netconvert's multi-line stderr
         print(f"cosim: error: {msg}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:

@@ -54,6 +54,26 @@ class EgoSpec(_Frozen):
     )
     vehicle: dict[str, float] = Field(default_factory=dict, description="VehicleParams overrides")
 
+    @field_validator("vehicle")
+    @classmethod
+    def _vehicle_params(cls, v: dict[str, float]) -> dict[str, float]:
+        """Unknown parameter names and values VehicleParams rejects are scenario errors, not tracebacks."""
+        import dataclasses
+
+        from cosim.dynamics import VehicleParams
+
+        known = [f.name for f in dataclasses.fields(VehicleParams)]
+        for key, value in v.items():
+            if key not in known:
+                raise ValueError(f"unknown vehicle parameter {key!r} (known: {', '.join(known)})")
+            if not math.isfinite(value):
+                raise ValueError(f"{key} must be finite (got {value!r})")
+        try:
+            VehicleParams(**v)
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{str(exc).removeprefix('VehicleParams.')} (got {v})") from None
+        return v
+
 
 class TrafficSpec(_Frozen):
     count: Annotated[int, Field(ge=0, le=2000)] | None = Field(
@@ -174,7 +194,9 @@ class Scenario(_Frozen):
             if ev.vehicle not in ids:
                 raise ValueError(f"events[{k}].vehicle: {ev.vehicle!r} is not a named vehicle")
         if self.duration_s < self.step_length_s:
-            raise ValueError("duration_s is shorter than one step")
+            raise ValueError(
+                f"duration_s: {self.duration_s} s is shorter than one step ({self.step_length_s} s)"
+            )
         return self
 
     def with_overrides(self, **changes: object) -> Scenario:
@@ -225,6 +247,8 @@ def resolve_scenario_path(name_or_path: str | Path) -> Path:
 
 def read_toml(path: Path) -> dict:
     """Read a TOML file, turning every failure into a :class:`ScenarioError` naming the file."""
+    if path.is_dir():
+        raise ScenarioError(path, "(file)", "is a directory, not a file")
     if not path.is_file():
         raise ScenarioError(path, "(file)", "no such file")
     text = path.read_bytes()
@@ -242,6 +266,9 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     """Load and validate a scenario file; a relative ``track`` path is taken relative to the file."""
     path = resolve_scenario_path(name_or_path)
     data = read_toml(path)
+    if "track" not in data and {"scenarios", "controllers"} <= set(data):
+        raise ScenarioError(path, "track", "missing: this looks like a suite file (scenarios, controllers, "
+                            "seeds), which `cosim batch` takes, not a scenario")
     data.setdefault("name", path.stem)
     track = data.get("track")
     if isinstance(track, str) and track.endswith(".net.xml") and not Path(track).is_absolute():
@@ -276,6 +303,47 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
         lane_y = (v.lane + 0.5) * track.lane_width - track.width / 2
         if abs(v.ahead_m) < vehicle_length_m and abs(lane_y - scn.ego.lateral_offset_m) < vehicle_width_m:
             raise ScenarioError(src, f"vehicles[{k}]", f"{v.id!r} is placed on top of the ego")
+    _check_traffic_fits(scn, track, src)
     for k, ev in enumerate(scn.events):
         if ev.lane is not None and ev.lane >= track.lanes:
             raise ScenarioError(src, f"events[{k}].lane", f"lane {ev.lane} does not exist (track has {track.lanes})")
+
+
+MIN_BACKGROUND_SPACING_M = 8.0  # closest start spacing of background cars on one lane (cosim.session) [m]
+
+
+def background_lane_counts(traffic: TrafficSpec, n: int, lanes: int) -> list[int]:
+    """Background cars per lane: ``n`` split by ``lane_weights`` (largest remainders get the leftovers).
+
+    The same split :class:`cosim.session.SumoSession` uses to place them.
+    """
+    import numpy as np
+
+    weights = np.asarray(traffic.lane_weights if traffic.lane_weights else [1.0] * lanes, dtype=float)
+    counts = np.floor(weights / weights.sum() * n).astype(int)
+    for i in np.argsort(-(weights / weights.sum() * n - counts))[: n - counts.sum()]:
+        counts[i] += 1
+    return [int(c) for c in counts]
+
+
+def _check_traffic_fits(scn: Scenario, track: Track, src: str) -> None:
+    """The background cars must fit on the loop with the ego's clear gaps (otherwise SUMO cannot start)."""
+    tr = scn.traffic
+    n = tr.vehicle_count(track.length)
+    if n == 0:
+        return
+    free = track.length - tr.clear_ahead_m - tr.clear_behind_m
+    field = "traffic.count" if tr.count is not None else "traffic.density_per_km"
+    if free <= 0:
+        raise ScenarioError(
+            src, "traffic", f"clear_ahead_m + clear_behind_m = {tr.clear_ahead_m + tr.clear_behind_m} m "
+            f"leave no room on the {track.length:.0f} m loop"
+        )
+    for lane, m in enumerate(background_lane_counts(tr, n, track.lanes)):
+        if m and free / m < MIN_BACKGROUND_SPACING_M:
+            fit = int(free // MIN_BACKGROUND_SPACING_M)
+            raise ScenarioError(
+                src, field, f"{n} vehicles do not fit on the {track.length:.0f} m loop (lane {lane} would "
+                f"need {m} cars {free / m:.1f} m apart, min {MIN_BACKGROUND_SPACING_M:.0f} m: at most "
+                f"{fit} per lane)"
+            )

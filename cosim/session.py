@@ -28,7 +28,7 @@ EGO_ID = "ego"
 BG_TYPE = "bg"
 NAMED_TYPE = "named"
 EGO_TYPE = "ego"
-ROUTE_REPEAT = 10_000
+MAX_SPEED_FOR_ROUTES_MPS = 70.0  # routes repeat the loop enough times for this speed over the episode
 CONTEXT_RANGE_M = 200.0
 # keepRoute bits for moveToXY: bit 1 = place at the exact position (lateral offset kept, even off the lanes)
 MOVE_EXACT = 2
@@ -122,10 +122,12 @@ class SumoSession:
 
     def _write_routes(self, folder: Path) -> Path:
         tr, edges = self.scenario.traffic, self.track.edges
+        # SUMO copies a repeated route into every vehicle: repeat only as often as an episode can need
+        repeat = math.ceil(self.scenario.duration_s * MAX_SPEED_FOR_ROUTES_MPS / self.track.length) + 2
         routes = []
         for k in range(len(edges)):
             rot = " ".join(edges[k:] + edges[:k])
-            routes.append(f'  <route id="loop{k}" edges="{rot}" repeat="{ROUTE_REPEAT}"/>')
+            routes.append(f'  <route id="loop{k}" edges="{rot}" repeat="{repeat}"/>')
         text = "\n".join(
             [
                 "<routes>",

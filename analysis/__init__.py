@@ -1,0 +1,1 @@
+"""Analysis tools over batch results (reports, plots)."""

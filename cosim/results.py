@@ -1,0 +1,168 @@
+"""Batch results for notebooks: the summary, the per-(scenario, controller) aggregates, each run's trace.
+
+    from cosim import results
+    r = results.load("runs/paper")
+    r.by_scenario[["scenario", "controller", "collisions_per_run_mean", "collisions_per_run_ci95"]]
+    tr = r.trace("paper_c_close_opponent", "fusion", 0)
+
+Aggregates are over seeds, per (scenario, controller), over the runs that finished (status other than
+``failed``). Each metric has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
+interval of the mean from Student's t distribution (``scipy.stats.t``, n-1 degrees of freedom, the sample
+standard deviation); NaN with fewer than two runs. The share of runs with a collision uses the same t
+interval on the 0/1 indicator (for small n a Wilson interval would be tighter near 0 and 1).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+NO_TTC = 1e8  # the trace stores 1e9 where no vehicle closes in; min_ttc_s at or above this means "none"
+
+# name in by_scenario -> how it is computed from one summary row
+METRICS: tuple[str, ...] = (
+    "collisions_per_run", "collisions_per_km", "collision_share", "offroad_per_run",
+    "lat_dev_mean_m", "lat_dev_rms_m", "lat_dev_max_m", "heading_err_mean_rad", "speed_mean_mps",
+    "min_gap_m", "min_ttc_s",
+)
+
+
+def _t_quantile(n: int) -> float:
+    from scipy import stats
+
+    return float(stats.t.ppf(0.975, n - 1))
+
+
+def mean_ci95(values: pd.Series | np.ndarray) -> tuple[float, float, int]:
+    """(mean, 95% half-width by Student's t, n) over the finite values."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    n = len(v)
+    if n == 0:
+        return float("nan"), float("nan"), 0
+    m = float(v.mean())
+    if n < 2:
+        return m, float("nan"), n
+    sd = float(v.std(ddof=1))
+    return m, _t_quantile(n) * sd / math.sqrt(n), n
+
+
+def per_run_metrics(summary: pd.DataFrame) -> pd.DataFrame:
+    """The per-run values that are aggregated (one row per summary row)."""
+    s = summary
+    coll = pd.to_numeric(s["collisions"], errors="coerce")
+    km = pd.to_numeric(s["distance_m"], errors="coerce") / 1000.0
+    ttc = pd.to_numeric(s["min_ttc_s"], errors="coerce")
+    gap = pd.to_numeric(s["min_gap_m"], errors="coerce")
+    return pd.DataFrame({
+        "collisions_per_run": coll,
+        "collisions_per_km": (coll / km).where(km > 0),
+        "collision_share": (coll > 0).astype(float).where(coll.notna()),
+        "offroad_per_run": pd.to_numeric(s["offroad_events"], errors="coerce"),
+        "lat_dev_mean_m": pd.to_numeric(s["lat_dev_mean_m"], errors="coerce"),
+        "lat_dev_rms_m": pd.to_numeric(s["lat_dev_rms_m"], errors="coerce"),
+        "lat_dev_max_m": pd.to_numeric(s["lat_dev_max_m"], errors="coerce"),
+        "heading_err_mean_rad": pd.to_numeric(s["heading_err_mean_rad"], errors="coerce"),
+        "speed_mean_mps": pd.to_numeric(s["speed_mean_mps"], errors="coerce"),
+        "min_gap_m": gap.where(np.isfinite(gap) & (gap < NO_TTC)),
+        "min_ttc_s": ttc.where(ttc < NO_TTC),
+    }, index=s.index)
+
+
+def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
+    """Per (scenario, controller): runs, failed runs, error runs, and each metric's mean and 95% CI over seeds.
+
+    ``min_gap_m`` and ``min_ttc_s`` are averaged over the runs where they are defined (a run that never had
+    a vehicle closing in has no TTC); ``*_n`` columns are not kept, except ``min_ttc_s_runs``.
+    """
+    cols = ["scenario", "controller", "runs", "failed_runs", "error_runs", "seeds"]
+    for m in METRICS:
+        cols += [f"{m}_mean", f"{m}_ci95"]
+    cols.append("min_ttc_s_runs")
+    if summary is None or len(summary) == 0:
+        return pd.DataFrame(columns=cols)
+    rows = []
+    per_run = per_run_metrics(summary)
+    for (scn, ctrl), g in summary.groupby(["scenario", "controller"], sort=False):
+        done = g["status"] != "failed"
+        pr = per_run.loc[g.index[done.to_numpy()]]
+        row: dict[str, object] = {
+            "scenario": scn, "controller": ctrl, "runs": len(g), "failed_runs": int((~done).sum()),
+            "error_runs": int((g["status"] == "error").sum()), "seeds": int(g["seed"].nunique()),
+        }
+        for m in METRICS:
+            mean, ci, n = mean_ci95(pr[m])
+            row[f"{m}_mean"], row[f"{m}_ci95"] = mean, ci
+            if m == "min_ttc_s":
+                row["min_ttc_s_runs"] = n
+        rows.append(row)
+    return pd.DataFrame(rows, columns=cols)
+
+
+def run_path(dir: Path | str, scenario: str, controller: str, seed: int) -> Path:
+    return Path(dir) / "runs" / f"{scenario}__{controller}__s{int(seed)}"
+
+
+def read_summary(dir: Path | str) -> pd.DataFrame:
+    """``DIR/summary.parquet``, or the per-run summaries when the batch did not get to write it."""
+    d = Path(dir)
+    if (d / "summary.parquet").is_file():
+        return pd.read_parquet(d / "summary.parquet")
+    frames = [pd.read_parquet(p) for p in sorted((d / "runs").glob("*/summary.parquet"))]
+    if not frames:
+        raise FileNotFoundError(f"{d}: no batch results (summary.parquet or runs/*/summary.parquet)")
+    return pd.concat(frames, ignore_index=True)
+
+
+@dataclass(frozen=True)
+class Results:
+    """A batch folder loaded: ``summary`` (one row per run), ``by_scenario`` (aggregates), traces on demand."""
+
+    dir: Path
+    summary: pd.DataFrame = field(repr=False)
+    by_scenario: pd.DataFrame = field(repr=False)
+
+    def trace(self, scenario: str, controller: str, seed: int) -> pd.DataFrame:
+        """The per-step trace of one run (FileNotFoundError for a failed run, which has none)."""
+        p = run_path(self.dir, scenario, controller, seed) / "trace.parquet"
+        if not p.is_file():
+            raise FileNotFoundError(f"{p}: no trace for {scenario}/{controller}/seed {seed}")
+        return pd.read_parquet(p)
+
+    def collisions(self, scenario: str, controller: str, seed: int) -> pd.DataFrame:
+        p = run_path(self.dir, scenario, controller, seed) / "collisions.parquet"
+        if not p.is_file():
+            raise FileNotFoundError(f"{p}: no collision table for {scenario}/{controller}/seed {seed}")
+        return pd.read_parquet(p)
+
+    def runs(self, scenario: str | None = None, controller: str | None = None) -> pd.DataFrame:
+        s = self.summary
+        if scenario is not None:
+            s = s[s["scenario"] == scenario]
+        if controller is not None:
+            s = s[s["controller"] == controller]
+        return s
+
+
+def load(dir: Path | str, *, write_csv: bool = False) -> Results:
+    """Load a batch folder; ``write_csv`` also writes ``DIR/by_scenario.csv``."""
+    d = Path(dir)
+    summary = read_summary(d)
+    by = aggregate(summary)
+    if write_csv:
+        write_by_scenario(by, d)
+    return Results(d, summary, by)
+
+
+def write_by_scenario(by: pd.DataFrame, dir: Path | str) -> Path:
+    import os
+
+    path = Path(dir) / "by_scenario.csv"
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    by.to_csv(tmp, index=False)
+    os.replace(tmp, path)
+    return path

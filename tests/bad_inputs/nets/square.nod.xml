@@ -1,0 +1,6 @@
+<nodes>
+  <node id="a" x="0" y="0"/>
+  <node id="b" x="200" y="0"/>
+  <node id="c" x="200" y="200"/>
+  <node id="d" x="0" y="200"/>
+</nodes>

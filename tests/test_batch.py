@@ -1,0 +1,261 @@
+"""Batch runs on real SUMO: one row per run, crash/hang isolation, kill-and-resume, Ray = local, suites, report."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cosim.batch import Job, make_jobs, run_batch, run_dir
+from cosim.metrics import SUMMARY_COLUMNS
+from cosim.results import aggregate, load
+from cosim.suites import SUITE_DIR, SuiteError, load_suite, parse_seeds
+
+SCN = "oval_traffic30"
+DUR = 20.0
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _normal_jobs() -> list[Job]:
+    return make_jobs([SCN], ["tracking", "sumo"], [0, 1], duration_s=DUR)
+
+
+@pytest.fixture(scope="module")
+def batch(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, pd.DataFrame, list[Job]]:
+    """4 normal runs + a worker that SIGKILLs itself, one that segfaults, one that hangs, one that raises."""
+    out = tmp_path_factory.mktemp("batch")
+    base = Job(SCN, "tracking", 0, DUR, name=SCN)
+    faulty = [
+        Job(SCN, "tracking", 7, DUR, name=SCN, fault="kill"),
+        Job(SCN, "tracking", 8, DUR, name=SCN, fault="hang"),
+        Job(SCN, "tracking", 9, DUR, name=SCN, fault="segfault"),
+        Job(SCN, "sumo", 9, DUR, name=SCN, fault="raise"),
+    ]
+    jobs = [base, *faulty[:2], *_normal_jobs()[1:], *faulty[2:]]
+    summary = run_batch(jobs, out, workers=2, timeout_s=8.0, progress=False)
+    return out, summary, jobs
+
+
+def test_batch_gives_one_row_per_run_equal_to_a_direct_run(batch: tuple[Path, pd.DataFrame, list[Job]]) -> None:
+    from cosim.runner import run_episode
+
+    out, summary, jobs = batch
+    assert len(summary) == len(jobs) == 8
+    assert not summary.duplicated(["scenario", "controller", "seed"]).any()
+    assert set(SUMMARY_COLUMNS) <= set(summary.columns)
+    disk = pd.read_parquet(out / "summary.parquet")
+    pd.testing.assert_frame_equal(disk, summary)
+    ok = summary[summary["seed"].isin([0, 1])]
+    assert len(ok) == 4 and (ok["status"] == "ok").all(), ok[["controller", "seed", "status", "error"]]
+    for j in _normal_jobs():
+        assert (run_dir(out, j) / "trace.parquet").is_file()
+    direct = run_episode(SCN, "tracking", 1, duration_s=DUR).summary
+    row = summary[(summary["controller"] == "tracking") & (summary["seed"] == 1)].iloc[0]
+    for col in ("collisions", "offroad_events", "steps", "lat_dev_mean_m", "lat_dev_max_m", "min_gap_m",
+                "distance_m"):
+        assert row[col] == direct[col], col
+    trace = pd.read_parquet(run_dir(out, Job(SCN, "tracking", 1, DUR, name=SCN)) / "trace.parquet")
+    assert len(trace) == direct["steps"]
+
+
+def test_crashing_hanging_and_raising_runs_are_failed_and_the_others_finish(
+    batch: tuple[Path, pd.DataFrame, list[Job]],
+) -> None:
+    out, summary, _ = batch
+    by = {(r.controller, r.seed): r for r in summary.itertuples()}
+    reasons = {
+        ("tracking", 7): "SIGKILL", ("tracking", 8): "timed out after 8 s",
+        ("tracking", 9): "SIGSEGV", ("sumo", 9): "RuntimeError: injected fault",
+    }
+    for key, text in reasons.items():
+        r = by[key]
+        assert r.status == "failed", key
+        assert text in r.error, (key, r.error)
+        assert np.isnan(r.lat_dev_mean_m)
+        assert not (out / "runs" / f"{SCN}__{key[0]}__s{key[1]}" / "trace.parquet").exists()
+    agg = aggregate(summary)
+    tr = agg[agg["controller"] == "tracking"].iloc[0]
+    assert tr["runs"] == 5 and tr["failed_runs"] == 3 and tr["seeds"] == 5
+
+
+def test_fault_hook_from_the_environment_and_results_loader(
+    batch: tuple[Path, pd.DataFrame, list[Job]], monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from cosim.batch import job_fault
+
+    monkeypatch.setenv("COSIM_BATCH_FAULT", "*__sumo__s3=kill; oval*__tracking__s4=hang")
+    assert job_fault(Job(SCN, "sumo", 3)) == "kill"
+    assert job_fault(Job(SCN, "tracking", 4)) == "hang"
+    assert job_fault(Job(SCN, "tracking", 3)) is None
+    out, summary, _ = batch
+    res = load(out)
+    assert len(res.summary) == len(summary)
+    tr = res.trace(SCN, "sumo", 0)
+    assert {"time", "x", "y", "e", "collision"} <= set(tr.columns)
+    with pytest.raises(FileNotFoundError):
+        res.trace(SCN, "tracking", 7)  # a failed run has no trace
+    row = res.by_scenario[res.by_scenario["controller"] == "sumo"].iloc[0]
+    assert row["runs"] == 3 and row["failed_runs"] == 1
+    assert np.isfinite(row["lat_dev_mean_m_mean"]) and np.isfinite(row["lat_dev_mean_m_ci95"])
+    assert "collisions_per_run_mean" in res.by_scenario and "collisions_per_run_ci95" in res.by_scenario
+
+
+def test_report_writes_markdown_and_plots(batch: tuple[Path, pd.DataFrame, list[Job]]) -> None:
+    out, _, _ = batch
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli", "report", str(out)], capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    md = (out / "report.md").read_text()
+    assert f"## {SCN}" in md and "plots/comparison.png" in md and "Failed runs" in md
+    for png in ("comparison.png", f"traj_{SCN}.png"):
+        p = out / "plots" / png
+        assert p.is_file() and p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (out / "by_scenario.csv").is_file()
+    assert len(pd.read_csv(out / "by_scenario.csv")) == 2
+
+
+@pytest.mark.skipif(not (ROOT / "agents" / "policies" / "ddpg_oval.pt").is_file(),
+                    reason="needs the trained policy agents/policies/ddpg_oval.pt")
+def test_report_plots_the_fusion_decomposition(tmp_path: Path) -> None:
+    from analysis.report import write_report
+
+    run_batch(make_jobs([SCN], ["fusion"], [0], duration_s=10.0), tmp_path, workers=1, progress=False)
+    write_report(tmp_path)
+    assert (tmp_path / "plots" / f"fusion_{SCN}.png").is_file()
+
+
+def _summary_mtimes(out: Path) -> dict[str, tuple[int, int]]:
+    res = {}
+    for d in (out / "runs").iterdir():
+        if (d / "summary.parquet").is_file():
+            res[d.name] = ((d / "summary.parquet").stat().st_mtime_ns, (d / "trace.parquet").stat().st_mtime_ns)
+    return res
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_killed_batch_resumes_without_rerunning_or_losing_runs(tmp_path: Path, sig: signal.Signals) -> None:
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "cosim.cli", "batch", SCN, "--controllers", "tracking", "--seeds", "0-5",
+           "--duration", "20", "--workers", "2", "--out", str(out), "--no-report", "--no-progress"]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 90
+    try:
+        while time.monotonic() < deadline:
+            if len(list(out.glob("runs/*/summary.parquet"))) >= 2:
+                break
+            time.sleep(0.05)
+        else:
+            pytest.fail("no runs finished in time")
+    finally:
+        os.killpg(proc.pid, sig)
+        proc.communicate(timeout=30)
+    time.sleep(0.5)
+    before = _summary_mtimes(out)
+    assert 2 <= len(before) < 6, before
+    done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    after = _summary_mtimes(out)
+    assert len(after) == 6
+    for name, mt in before.items():
+        assert after[name] == mt, f"{name} was rerun"
+    summary = pd.read_parquet(out / "summary.parquet")
+    assert len(summary) == 6 and sorted(summary["seed"]) == [0, 1, 2, 3, 4, 5]
+    assert (summary["status"] == "ok").all()
+    rerun = set(pd.read_csv(out / "timings.csv")["run_id"])
+    assert rerun == {f"{SCN}__tracking__s{s}" for s in range(6)} - set(before)
+
+
+def test_ray_backend_gives_the_local_summary(batch: tuple[Path, pd.DataFrame, list[Job]], tmp_path: Path) -> None:
+    pytest.importorskip("ray")
+    _, local, _ = batch
+    jobs = [*_normal_jobs(), Job(SCN, "tracking", 7, DUR, name=SCN, fault="kill")]
+    ray_summary = run_batch(jobs, tmp_path, workers=2, backend="ray", progress=False, timeout_s=60)
+    assert len(ray_summary) == 5
+    failed = ray_summary[ray_summary["seed"] == 7].iloc[0]
+    assert failed["status"] == "failed" and failed["error"], failed["error"]
+    key = ["scenario", "controller", "seed"]
+    a = ray_summary[ray_summary["seed"].isin([0, 1])].sort_values(key).reset_index(drop=True)
+    b = local[local["seed"].isin([0, 1])].sort_values(key).reset_index(drop=True)
+    cols = [c for c in a.columns if c != "wall_time_s"]
+    pd.testing.assert_frame_equal(a[cols], b[cols], check_dtype=False)
+    assert (tmp_path / "runs" / f"{SCN}__sumo__s1" / "trace.parquet").is_file()
+
+
+# ----------------------------------------------------------------------------------------------- suites
+
+
+def test_parse_seeds() -> None:
+    assert parse_seeds("0-19") == list(range(20))
+    assert parse_seeds("0,3,5-7") == [0, 3, 5, 6, 7]
+    assert parse_seeds([4, 2, 4]) == [4, 2]
+    assert parse_seeds(3) == [3]
+    for bad in ("", "a", "5-2", "1,,2", "-3", True, [1, "x"], [1.5]):
+        with pytest.raises(SuiteError):
+            parse_seeds(bad)  # type: ignore[arg-type]
+
+
+def test_bundled_suites() -> None:
+    smoke = load_suite("smoke")
+    assert smoke.scenarios == ("oval_traffic30",) and smoke.controllers == ("tracking", "sumo")
+    assert smoke.seeds == (0, 1) and smoke.duration_s == 30.0 and smoke.n_runs == 4
+    paper = load_suite(SUITE_DIR / "paper.toml", check_names=False)  # its scenarios come from another issue
+    assert paper.scenarios == ("paper_a_empty_curve", "paper_b_far_opponent", "paper_c_close_opponent",
+                               "paper_d_curve_two_opponents")
+    assert paper.controllers == ("fusion", "ddpg", "apf_tracking", "tracking", "sumo")
+    assert paper.seeds == tuple(range(10))
+
+
+@pytest.mark.parametrize(
+    ("text", "field", "reason"),
+    [
+        ('scenarios = ["oval_empty"]\ncontrollers = ["tracking"]\nseeds = "0-1"\nworkers = 3\n', "workers",
+         "unknown key"),
+        ('scenarios = "oval_empty"\ncontrollers = ["tracking"]\nseeds = "0-1"\n', "scenarios", "list"),
+        ('scenarios = ["oval_empty"]\ncontrollers = ["tracking"]\nseeds = "zero"\n', "seeds", "not a seed"),
+        ('scenarios = ["oval_empty"]\ncontrollers = ["tracking"]\n', "seeds", "missing"),
+        ('scenarios = ["no_such_scn"]\ncontrollers = ["tracking"]\nseeds = 0\n', "scenarios[0]",
+         "unknown scenario"),
+        ('scenarios = ["oval_empty"]\ncontrollers = ["tracking", "nope"]\nseeds = 0\n', "controllers[1]",
+         "unknown controller"),
+        ('scenarios = ["oval_empty"]\ncontrollers = ["tracking"]\nseeds = 0\nduration_s = -1\n', "duration_s",
+         "positive"),
+        ('scenarios = ["oval_empty"\n', "(syntax)", "broken TOML"),
+    ],
+)
+def test_suite_errors_name_file_field_and_reason(tmp_path: Path, text: str, field: str, reason: str) -> None:
+    p = tmp_path / "mine.toml"
+    p.write_text(text)
+    with pytest.raises(SuiteError) as info:
+        load_suite(p)
+    err = info.value
+    assert isinstance(err, ValueError)
+    assert err.file == str(p) and err.field == field and reason in err.reason, str(err)
+    assert "\n" not in str(err) and str(err).startswith(f"{p}: {field}: ")
+
+
+def test_small_suite_of_our_own_and_cli_errors(tmp_path: Path) -> None:
+    from cosim.batch import resolve_targets
+
+    p = tmp_path / "mine.toml"
+    p.write_text('scenarios = ["oval_empty", "narrow_empty"]\ncontrollers = ["tracking"]\nseeds = "2-3"\n'
+                 "duration_s = 5\n")
+    jobs, name = resolve_targets([str(p)], None, None, None)
+    assert name == "mine" and [j.run_id for j in jobs] == [
+        "oval_empty__tracking__s2", "oval_empty__tracking__s3", "narrow_empty__tracking__s2",
+        "narrow_empty__tracking__s3"]
+    assert all(j.duration_s == 5.0 for j in jobs)
+    jobs, _ = resolve_targets([str(p), "oval_traffic30"], "sumo", "1", 7.0)
+    assert [j.run_id for j in jobs][-1] == "oval_traffic30__sumo__s1" and len(jobs) == 3
+    for args in (["nosuch_thing", "--controllers", "tracking"], ["smoke", "--seeds", "3-1"],
+                 ["smoke", "--controllers", "tracking,bogus"], ["oval_empty"]):
+        proc = subprocess.run([sys.executable, "-m", "cosim.cli", "batch", *args, "--out", str(tmp_path / "x")],
+                              capture_output=True, text=True, timeout=60)
+        assert proc.returncode == 2, (args, proc.stderr)
+        assert proc.stderr.startswith("cosim: error: ") and len(proc.stderr.strip().splitlines()) == 1, proc.stderr

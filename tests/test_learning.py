@@ -1,0 +1,137 @@
+"""DDPG learning tests (marker ``learning``; run with ``pytest -m learning``) and checks of the shipped policy.
+
+* :func:`test_short_training_beats_untrained`: trains for a short budget and CAN fail (see its docstring);
+* :func:`test_shipped_policy_laps_oval`: the shipped policy's lap criteria on ``oval_empty``;
+* :func:`test_log_has_figure4_columns` and :func:`test_resume_continues_steps_and_log`: the training log
+  and resuming;
+* :func:`test_fast_reset_matches_full_reset`: the SUMO-restart-free episode reset used in training.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from agents.controllers import DEFAULT_POLICY
+from agents.ddpg import DDPG, load_checkpoint, load_learner
+from agents.train import LOG_NAME, TrainConfig, fast_reset, train
+from cosim.env import LoopTrackEnv
+from cosim.observation import observation_layout
+
+pytestmark = pytest.mark.learning
+
+SPEED_LIMIT_OVAL = 25.0  # [m/s], oval_empty's speed limit
+
+EVAL_SEEDS = (101, 202, 303, 404)
+
+
+def _greedy_returns(policy, seeds=EVAL_SEEDS, episode_s: float = 40.0) -> list[float]:  # noqa: ANN001
+    """Greedy returns from random starts on the oval (episodes cut at ``episode_s``)."""
+    env = LoopTrackEnv("oval_empty", random_start=True)
+    env.scenario = env.scenario.with_overrides(duration_s=episode_s)
+    out = []
+    try:
+        for sd in seeds:
+            obs, _ = env.reset(seed=sd)
+            ret = 0.0
+            while True:
+                obs, r, term, trunc, _ = env.step(policy(obs))
+                ret += r
+                if term or trunc:
+                    break
+            out.append(ret)
+    finally:
+        env.close()
+    return out
+
+
+def _small_cfg(steps: int, **kw) -> TrainConfig:  # noqa: ANN003
+    base = dict(track="oval_empty", steps=steps, seed=0, random_steps=500, learning_starts=300,
+                eps_decay_steps=max(steps, 1), eval_every=0, log_every=200, checkpoint_every=0, progress=False,
+                episode_s=30.0, ddpg={"tau": 0.01})
+    base.update(kw)
+    return TrainConfig(**base)
+
+
+def test_short_training_beats_untrained(tmp_path: Path) -> None:
+    """Budget: 6000 env steps (about 5000 updates, 1-2 min here) on the oval from random starts, tau 0.01.
+
+    The untrained actor (same seed, so the same initial weights) coasts with near-zero steer and accel; the
+    trained one must earn a mean greedy return (4 random starts, 40 s episodes) at least 1.5x the untrained
+    one's and at least 10 more (i.e. it keeps the car on the road and drives faster for longer).
+    """
+    cfg = _small_cfg(6000)
+    untrained = DDPG(cfg.ddpg_config())
+    base = float(np.mean(_greedy_returns(untrained.act)))
+    res = train(cfg, tmp_path / "run")
+    policy, _meta = load_checkpoint(res.checkpoint)
+    trained = float(np.mean(_greedy_returns(lambda o: policy(o))))
+    print(f"untrained mean return {base:.2f}, trained {trained:.2f}")
+    assert trained >= 1.5 * base and trained >= base + 10.0, (base, trained)
+
+
+@pytest.mark.skipif(not DEFAULT_POLICY.exists(), reason="no shipped policy")
+def test_shipped_policy_laps_oval() -> None:
+    """Three laps of oval_empty without leaving the road at >= 60% of the speed limit (15 m/s)."""
+    from cosim.runner import run_episode
+
+    s = run_episode("oval_empty", "ddpg", seed=0).summary
+    assert s["laps"] >= 3.0, s
+    assert s["offroad_events"] == 0, s
+    assert s["speed_mean_mps"] >= 0.6 * SPEED_LIMIT_OVAL, s
+
+
+def test_log_has_figure4_columns(tmp_path: Path) -> None:
+    res = train(_small_cfg(800, random_steps=300, learning_starts=200, eval_every=400), tmp_path / "run")
+    log = pd.read_parquet(res.log_path)
+    assert set(log["kind"]) >= {"episode", "window", "eval"}
+    win = log[log["kind"] == "window"]
+    for col in ("step", "wall_s", "updates", "q_mean", "critic_loss", "actor_loss", "updates_per_s",
+                "env_steps_per_s", "env_share", "learn_share"):
+        assert col in win.columns, col
+    assert win["q_mean"].notna().any()
+    ep = log[log["kind"] == "episode"]
+    for col in ("return", "length", "laps", "termination", "offroad", "wall_s"):
+        assert col in ep.columns, col
+    ev = log[log["kind"] == "eval"]
+    assert {"eval_laps", "clean_lap", "eval_speed_mean_mps"} <= set(ev.columns)
+    _actor, meta = load_checkpoint(res.checkpoint)
+    assert meta.obs_layout == observation_layout()
+    assert meta.steps == 800 and meta.training_track == "oval_empty" and meta.code_version
+    assert meta.obs_normalisation["track"] == 200.0 and meta.hyperparameters["gamma"] == 0.99
+
+
+def test_resume_continues_steps_and_log(tmp_path: Path) -> None:
+    first = train(_small_cfg(600, random_steps=300, learning_starts=200), tmp_path / "a")
+    learner, meta = load_learner(first.checkpoint)
+    assert meta.steps == 600
+    updates_before = learner.updates
+    second = train(_small_cfg(1200, random_steps=300, learning_starts=200), tmp_path / "b",
+                   resume=first.checkpoint)
+    assert second.steps == 1200
+    assert second.updates > updates_before
+    log = pd.read_parquet(tmp_path / "b" / LOG_NAME)
+    win = log[log["kind"] == "window"]
+    assert win["step"].min() <= 600 < win["step"].max() == 1200
+    assert win["step"].is_monotonic_increasing
+    _l2, meta2 = load_learner(second.checkpoint)
+    assert meta2.steps == 1200 and meta2.extra["wall_s"] >= meta.extra["wall_s"]
+
+
+def test_fast_reset_matches_full_reset() -> None:
+    env = LoopTrackEnv("oval_empty", random_start=True)
+    try:
+        env.reset(seed=0)
+        for _ in range(20):
+            env.step(np.array([0.1, 0.5]))
+        o1, _ = fast_reset(env, 123)
+        t1 = [env.step(np.array([0.05, 0.3]))[0] for _ in range(20)]
+        o2, _ = env.reset(seed=123)
+        t2 = [env.step(np.array([0.05, 0.3]))[0] for _ in range(20)]
+    finally:
+        env.close()
+    np.testing.assert_allclose(o1, o2, atol=1e-6)
+    np.testing.assert_allclose(np.array(t1), np.array(t2), atol=1e-5)
