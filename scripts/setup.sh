@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Create .venv at the repo root and install the project. torch 2.13.0 first (the CPU build on this disk),
-# so the project's torch range installs nothing more.
+# so the project's torch range installs nothing more. Usage: setup.sh [EXTRAS] (default: test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3.11}
@@ -10,4 +10,4 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q "torch==2.13.0"
-.venv/bin/python -m pip install -q -e ".[test]"
+.venv/bin/python -m pip install -q -e ".[${1:-test}]"

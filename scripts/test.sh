@@ -2,7 +2,7 @@
 # The README's test command: set up .venv, lint, type-check, run the default test tiers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh test,ray   # Ray too: the batch tests compare the Ray backend with the local one
 .venv/bin/ruff check cosim agents analysis tests benchmarks
 .venv/bin/mypy
 set +e

@@ -1,0 +1,202 @@
+"""The scenario regression suite: every scenario of the ``paper`` and ``extended`` suites on real SUMO.
+
+For each scenario, its controllers (fusion and sumo, plus those its ``[bounds]`` names) run with fixed seeds
+in one batch (2 worker processes). Three kinds of assertion:
+
+* hard safety where the method claims it: the fusion has no collision and no off-road event in the paper
+  scenes; in the extended suite, the bounds each scenario file states (``[bounds]``);
+* the paper's qualitative claims for Figure 5 (empty road: APF terms zero, the policy leads; close
+  opponent: the APF's share rises above the policy's during the approach; ...);
+* golden per-scenario metrics in ``tests/golden/`` compared with stated tolerances; regenerate them on
+  purpose with ``pytest -m scenarios --regen-goldens``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cosim.batch import make_jobs, run_batch
+from cosim.results import load
+from cosim.scenario import load_scenario
+from cosim.suites import load_suite
+
+pytestmark = pytest.mark.scenarios
+
+GOLDEN_DIR = Path(__file__).parent / "golden"
+SEEDS = (0, 1)
+PAPER = load_suite("paper").scenarios
+EXTENDED = load_suite("extended").scenarios
+# metric -> (absolute tolerance, relative tolerance); a value passes if within either
+TOLERANCES: dict[str, tuple[float, float]] = {
+    "collisions": (0.0, 0.0),
+    "offroad_events": (0.0, 0.0),
+    "lat_dev_mean_m": (0.05, 0.10),
+    "lat_dev_rms_m": (0.05, 0.10),
+    "lat_dev_max_m": (0.20, 0.10),
+    "heading_err_mean_rad": (0.01, 0.10),
+    "speed_mean_mps": (0.3, 0.03),
+    "distance_m": (5.0, 0.03),
+    "min_gap_m": (0.3, 0.10),
+}
+
+
+def controllers_for(scenario: str) -> list[str]:
+    bounds = load_scenario(scenario).bounds.controllers
+    return sorted({"fusion", "sumo", *bounds})
+
+
+@pytest.fixture(scope="session")
+def results(tmp_path_factory: pytest.TempPathFactory):
+    out = tmp_path_factory.mktemp("scenario_suite")
+    jobs = []
+    for scn in (*PAPER, *EXTENDED):
+        jobs += make_jobs([scn], controllers_for(scn), SEEDS)
+    summary = run_batch(jobs, out, workers=2, progress=False, timeout_s=600)
+    failed = summary[summary["status"].isin(["failed", "error"])]
+    assert failed.empty, f"runs failed:\n{failed[['scenario', 'controller', 'seed', 'error']].to_string()}"
+    return load(out)
+
+
+def _row(results, scenario: str, controller: str, seed: int) -> pd.Series:
+    s = results.summary
+    sel = s[(s["scenario"] == scenario) & (s["controller"] == controller) & (s["seed"] == seed)]
+    assert len(sel) == 1, (scenario, controller, seed)
+    return sel.iloc[0]
+
+
+# ------------------------------------------------------------------------------------------ hard safety
+@pytest.mark.parametrize("scenario", PAPER)
+@pytest.mark.parametrize("seed", SEEDS)
+def test_fusion_is_safe_in_the_paper_scenes(results, scenario: str, seed: int) -> None:
+    r = _row(results, scenario, "fusion", seed)
+    assert r["collisions"] == 0, f"{scenario} seed {seed}: fusion collided {r['collisions']} times"
+    assert r["offroad_events"] == 0, f"{scenario} seed {seed}: fusion left the road {r['offroad_events']} times"
+    assert r["status"] == "ok", f"{scenario} seed {seed}: status {r['status']}"
+
+
+@pytest.mark.parametrize("scenario", EXTENDED)
+def test_extended_scenarios_keep_their_stated_bounds(results, scenario: str) -> None:
+    b = load_scenario(scenario).bounds
+    problems = []
+    for ctrl in b.controllers:
+        for seed in SEEDS:
+            r = _row(results, scenario, ctrl, seed)
+            if b.max_collisions is not None and r["collisions"] > b.max_collisions:
+                problems.append(f"{ctrl} seed {seed}: collisions {r['collisions']} > bound {b.max_collisions}")
+            if b.max_offroad_events is not None and r["offroad_events"] > b.max_offroad_events:
+                problems.append(
+                    f"{ctrl} seed {seed}: offroad_events {r['offroad_events']} > bound {b.max_offroad_events}"
+                )
+            if b.max_lat_dev_m is not None and r["lat_dev_max_m"] > b.max_lat_dev_m:
+                problems.append(f"{ctrl} seed {seed}: lat_dev_max_m {r['lat_dev_max_m']:.2f} > {b.max_lat_dev_m}")
+            if b.min_distance_m is not None and r["distance_m"] < b.min_distance_m:
+                problems.append(f"{ctrl} seed {seed}: distance_m {r['distance_m']:.0f} < {b.min_distance_m}")
+    assert not problems, f"{scenario}: " + "; ".join(problems)
+
+
+@pytest.mark.parametrize("scenario", (*PAPER, *EXTENDED))
+def test_every_scenario_runs_for_fusion_and_sumo(results, scenario: str) -> None:
+    for ctrl in ("fusion", "sumo"):
+        for seed in SEEDS:
+            r = _row(results, scenario, ctrl, seed)
+            assert r["status"] in ("ok", "lost"), f"{scenario} {ctrl} seed {seed}: {r['status']} {r['error']}"
+            assert r["steps"] > 0
+
+
+# ------------------------------------------------------------------------- Figure 5, qualitatively
+def _weighted(tr: pd.DataFrame) -> dict[str, np.ndarray]:
+    return {
+        "steer_l": (tr["alpha"] * tr["delta_l"]).abs().to_numpy(),
+        "steer_f": (tr["beta"] * tr["delta_f"]).abs().to_numpy(),
+        "steer_p": (tr["lam"] * tr["delta_p"]).abs().to_numpy(),
+        "accel_l": (tr["alpha"] * tr["tau_l"]).abs().to_numpy(),
+        "accel_f": (tr["beta"] * tr["tau_f"]).abs().to_numpy(),
+        "accel_p": (tr["lam"] * tr["tau_p"]).abs().to_numpy(),
+    }
+
+
+def test_fig5a_empty_curve_apf_zero_policy_leads_tracking_corrects(results) -> None:
+    tr = results.trace("paper_a_empty_curve", "fusion", 0)
+    w = _weighted(tr)
+    assert (tr["delta_f"] == 0.0).all() and (tr["tau_f"] == 0.0).all(), "empty road: APF terms must be exactly 0"
+    assert w["accel_l"].mean() > w["accel_p"].mean(), "empty road: the policy should lead acceleration"
+    curve = tr["s"].between(290.0, 560.0)
+    assert curve.any()
+    assert w["steer_p"][curve.to_numpy()].max() > 0.01, "in the curve path tracking should add a correcting steer"
+
+
+def test_fig5b_far_opponent_apf_mild_policy_leads_acceleration(results) -> None:
+    tr = results.trace("paper_b_far_opponent", "fusion", 0)
+    w = _weighted(tr)
+    far = (tr["nearest_gap_m"] > 40.0).to_numpy()
+    assert far.sum() > 20
+    assert w["steer_f"][far].max() < 0.05 and w["accel_f"][far].max() < 0.05, "far opponent: APF must stay mild"
+    assert w["accel_l"][far].mean() > w["accel_f"][far].mean(), "far opponent: the policy leads acceleration"
+
+
+def test_fig5c_close_opponent_apf_dominates_during_the_approach(results) -> None:
+    tr = results.trace("paper_c_close_opponent", "fusion", 0)
+    w = _weighted(tr)
+    approach = (tr["nearest_gap_m"] < 15.0).to_numpy()
+    assert approach.any(), "the ego never came within 15 m of the opponent"
+    apf = np.maximum(w["steer_f"], w["accel_f"])[approach]
+    policy = np.maximum(w["steer_l"], w["accel_l"])[approach]
+    assert (apf > policy).any(), (
+        f"close opponent: the APF's share never rose above the policy's (max APF {apf.max():.3f}, "
+        f"policy at that step {policy[int(np.argmax(apf))]:.3f})"
+    )
+    r = _row(results, "paper_c_close_opponent", "fusion", 0)
+    assert r["collisions"] == 0, "close opponent: the fusion must avoid it"
+
+
+def test_fig5d_curve_off_axis_tracking_steers_hard_policy_outweighs_apf(results) -> None:
+    tr = results.trace("paper_d_curve_two_opponents", "fusion", 0)
+    w = _weighted(tr)
+    first = (tr["time"] <= 3.0).to_numpy()
+    assert tr["delta_p"].abs()[first].max() > 0.5, "off the axis: path tracking should steer hard"
+    assert w["steer_l"].mean() + w["accel_l"].mean() > w["steer_f"].mean() + w["accel_f"].mean(), (
+        "two far opponents: the policy should outweigh the APF"
+    )
+
+
+# ------------------------------------------------------------------------------------------ goldens
+def _metrics(results, scenario: str) -> dict[str, dict[str, dict[str, float]]]:
+    out: dict[str, dict[str, dict[str, float]]] = {}
+    for ctrl in controllers_for(scenario):
+        out[ctrl] = {}
+        for seed in SEEDS:
+            r = _row(results, scenario, ctrl, seed)
+            out[ctrl][str(seed)] = {m: float(r[m]) for m in TOLERANCES}
+    return out
+
+
+def _close(old: float, new: float, tol: tuple[float, float]) -> bool:
+    if math.isnan(old) and math.isnan(new):
+        return True
+    return abs(new - old) <= max(tol[0], tol[1] * abs(old))
+
+
+@pytest.mark.parametrize("scenario", (*PAPER, *EXTENDED))
+def test_golden_metrics(results, scenario: str, request: pytest.FixtureRequest) -> None:
+    path = GOLDEN_DIR / f"{scenario}.json"
+    new = _metrics(results, scenario)
+    if request.config.getoption("--regen-goldens"):
+        GOLDEN_DIR.mkdir(exist_ok=True)
+        path.write_text(json.dumps(new, indent=1, sort_keys=True) + "\n")
+        return
+    assert path.is_file(), f"no golden for {scenario}: run pytest -m scenarios --regen-goldens"
+    old = json.loads(path.read_text())
+    diffs = []
+    for ctrl, seeds in old.items():
+        for seed, metrics in seeds.items():
+            for m, v in metrics.items():
+                nv = new.get(ctrl, {}).get(seed, {}).get(m, float("nan"))
+                if not _close(v, nv, TOLERANCES[m]):
+                    diffs.append(f"{scenario} {ctrl} seed {seed} {m}: golden {v:.4g}, now {nv:.4g}")
+    assert not diffs, "regression against tests/golden:\n  " + "\n  ".join(diffs)
