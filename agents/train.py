@@ -355,9 +355,9 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
     # every random stream is seeded from (seed, step at which this run segment starts)
     seg_seed = [int(cfg.seed), int(step)]
     torch.manual_seed(int(np.random.SeedSequence(seg_seed).generate_state(1)[0]))
-    np.random.seed(int(np.random.SeedSequence(seg_seed + [1]).generate_state(1)[0]))
-    rng = np.random.default_rng(np.random.SeedSequence(seg_seed + [2]))
-    learner.buffer.rng = np.random.default_rng(np.random.SeedSequence(seg_seed + [3]))
+    np.random.seed(int(np.random.SeedSequence([*seg_seed, 1]).generate_state(1)[0]))  # noqa: NPY002 - also seed legacy global users
+    rng = np.random.default_rng(np.random.SeedSequence([*seg_seed, 2]))
+    learner.buffer.rng = np.random.default_rng(np.random.SeedSequence([*seg_seed, 3]))
     explore = Exploration(cfg, learner.config, rng)
 
     env = LoopTrackEnv(cfg.track, random_start=cfg.random_start)

@@ -57,13 +57,14 @@ def _small_cfg(steps: int, **kw) -> TrainConfig:  # noqa: ANN003
 
 
 def test_short_training_beats_untrained(tmp_path: Path) -> None:
-    """Budget: 6000 env steps (about 5000 updates, 1-2 min here) on the oval from random starts, tau 0.01.
+    """Budget: 15000 env steps (14000 updates, about 1.5-2.5 min here) on the oval from random starts, with
+    the shipped recipe (5000 exploration steps, tau 0.01, noise decaying over 50000 steps).
 
     The untrained actor (same seed, so the same initial weights) coasts with near-zero steer and accel; the
     trained one must earn a mean greedy return (4 random starts, 40 s episodes) at least 1.5x the untrained
     one's and at least 10 more (i.e. it keeps the car on the road and drives faster for longer).
     """
-    cfg = _small_cfg(6000)
+    cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0)
     untrained = DDPG(cfg.ddpg_config())
     base = float(np.mean(_greedy_returns(untrained.act)))
     res = train(cfg, tmp_path / "run")

@@ -1,0 +1,228 @@
+"""Bad input through the real command line: one clear line on stderr, exit status 2, no traceback.
+
+Every malformed scenario in ``tests/bad_inputs/`` goes through ``python -m cosim.cli check FILE`` (some also
+through ``run FILE --controller tracking --out DIR``, which must write nothing); bad DDPG checkpoints go
+through ``run paper_a_empty_curve --controller ddpg --policy FILE`` and must be refused before SUMO starts.
+The table below says, per file, which field the message must name and which words of the reason it must
+contain. The commands run concurrently once per module (each start of the CLI imports torch: ~3 s).
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import pytest
+import torch
+
+from agents.ddpg import DDPG, CheckpointMetadata, DDPGConfig, save_checkpoint
+from cosim.observation import observation_layout
+
+HERE = Path(__file__).resolve().parent
+CORPUS = HERE / "bad_inputs"
+ROOT = HERE.parent
+
+# (file in tests/bad_inputs, expected field, words the reason must contain, also try `run`)
+SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
+    ("unknown_key_top.toml", "colour", ("unknown key",), True),
+    ("unknown_key_nested.toml", "ego.start_s", ("unknown key",), False),
+    ("string_for_float.toml", "duration_s", ("valid number", "'long'"), False),
+    ("float_for_int.toml", "traffic.count", ("valid integer", "2.5"), False),
+    ("list_for_table.toml", "ego", ("valid dictionary",), False),
+    ("int_for_string.toml", "track", ("valid string", "5"), False),
+    ("negative_duration.toml", "duration_s", ("greater than 0", "-5.0"), True),
+    ("zero_step.toml", "step_length_s", ("greater than 0", "0.0"), False),
+    ("negative_step.toml", "step_length_s", ("greater than 0", "-0.1"), False),
+    ("step_too_large.toml", "step_length_s", ("less than or equal to 1", "5.0"), False),
+    ("shorter_than_step.toml", "duration_s", ("shorter than one step",), False),
+    ("nan_value.toml", "ego.speed_mps", ("finite number", "nan"), False),
+    ("inf_value.toml", "duration_s", ("finite number", "inf"), False),
+    ("sigma_out_of_range.toml", "traffic.sigma", ("less than or equal to 1", "2.0"), False),
+    ("missing_track_key.toml", "track", ("Field required",), False),
+    ("suite_like.toml", "track", ("suite file", "cosim batch"), False),
+    ("bad_vehicle_id.toml", "vehicles[0].id", ("pattern", "'lead car!'"), False),
+    ("unknown_vehicle_param.toml", "ego.vehicle", ("unknown vehicle parameter", "'wheel_base'"), True),
+    ("bad_vehicle_param.toml", "ego.vehicle", ("mass must be > 0",), False),
+    ("start_beyond_loop.toml", "ego.start_s_m", ("5000.0 m is beyond the loop", "1200.3"), True),
+    ("lateral_off_road.toml", "ego.lateral_offset_m", ("off the", "road"), False),
+    ("vehicle_lane_missing.toml", "vehicles[0].lane", ("lane 7 does not exist", "3"), False),
+    ("event_lane_missing.toml", "events[0].lane", ("lane 9 does not exist",), True),
+    ("lane_weights_length.toml", "traffic.lane_weights", ("2 entries", "3 lanes"), False),
+    ("vehicle_on_ego.toml", "vehicles[0]", ("'overlap'", "on top of the ego"), True),
+    ("vehicle_beyond_half_loop.toml", "vehicles[0].ahead_m", ("more than half the loop",), False),
+    ("duplicate_ids.toml", "vehicles", ("duplicate id", "'car'"), False),
+    ("event_unknown_vehicle.toml", "events[0].vehicle", ("'ghost'", "not a named vehicle"), False),
+    ("event_negative_time.toml", "events[0].at_s", ("greater than or equal to 0", "-1.0"), False),
+    ("event_no_trigger.toml", "events[0]", ("exactly one trigger",), False),
+    ("event_two_triggers.toml", "events[0]", ("exactly one trigger",), False),
+    ("change_lane_without_lane.toml", "events[0]", ("change_lane needs lane",), False),
+    ("count_and_density.toml", "traffic", ("either count or density_per_km",), False),
+    ("too_many_vehicles.toml", "traffic.count", ("600 vehicles do not fit", "1200 m loop"), True),
+    ("missing_track_file.toml", "track", ("does_not_exist.net.xml", "no such file"), True),
+    ("unknown_track.toml", "track", ("unknown track 'monza'", "oval"), False),
+    ("open_loop.toml", "loop_edges", ("square.net.xml", "edge 'n' does not lead to 's'", "closed"), True),
+    ("unknown_loop_edge.toml", "loop_edges", ("square.net.xml", "no normal edge 'nope'"), False),
+    ("broken_toml.toml", "(syntax)", ("broken TOML", "line 2"), True),
+    ("empty.toml", "(file)", ("empty",), False),
+    ("not_utf8.toml", "(file)", ("not UTF-8",), False),
+]
+# paths that are not corpus files: (path relative to tests/, field, reason words)
+PATH_CASES: list[tuple[str, str, tuple[str, ...]]] = [
+    ("bad_inputs/does_not_exist.toml", "(file)", ("no such file",)),
+    ("bad_inputs", "(file)", ("is a directory",)),
+]
+
+
+# bad checkpoint -> words its error must contain
+CHECKPOINT_WORDS: dict[str, tuple[str, ...]] = {
+    "wrong_shapes": ("'fc1.weight'", "(32, 29)", "(400, 29)"),
+    "missing": ("no such checkpoint",),
+    "truncated": ("cannot read checkpoint", "truncated or corrupt"),
+    "not_torch": ("not a PyTorch checkpoint",),
+    "wrong_layout_names": ("obs_layout", "unknown observation layout", "'x0'"),
+    "wrong_obs_dim": ("obs_layout", "30 entries"),
+    "no_actor": ("missing keys", "'actor'"),
+    "bare_tensor": ("not a checkpoint of this project",),
+    "directory": ("is a directory",),
+}
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "cosim.cli", *args], capture_output=True, text=True,
+                          cwd=ROOT, timeout=600, check=False)
+
+
+def _make_checkpoints(folder: Path) -> dict[str, tuple[Path, tuple[str, ...]]]:
+    """Bad checkpoints, each with the words its error must contain."""
+    layout = observation_layout()
+    good = save_checkpoint(folder / "good.pt", DDPG(), CheckpointMetadata(obs_layout=layout))
+    cases: dict[str, tuple[Path, tuple[str, ...]]] = {}
+    cases["missing"] = (folder / "missing.pt", CHECKPOINT_WORDS["missing"])
+    trunc = folder / "truncated.pt"
+    trunc.write_bytes(good.read_bytes()[:100])
+    cases["truncated"] = (trunc, CHECKPOINT_WORDS["truncated"])
+    text = folder / "text.pt"
+    text.write_text("not a checkpoint\n")
+    cases["not_torch"] = (text, CHECKPOINT_WORDS["not_torch"])
+    # tensors of a (32, 16) network in a checkpoint whose config says (400, 300)
+    small = save_checkpoint(folder / "small.pt", DDPG(DDPGConfig(hidden=(32, 16))), CheckpointMetadata(obs_layout=layout))
+    payload = torch.load(small, weights_only=True)
+    payload["config"]["hidden"] = [400, 300]
+    torch.save(payload, folder / "shapes.pt")
+    cases["wrong_shapes"] = (folder / "shapes.pt", CHECKPOINT_WORDS["wrong_shapes"])
+    names = tuple(f"x{i}" for i in range(len(layout)))
+    save_checkpoint(folder / "layout.pt", DDPG(), CheckpointMetadata(obs_layout=names))
+    cases["wrong_layout_names"] = (folder / "layout.pt", CHECKPOINT_WORDS["wrong_layout_names"])
+    save_checkpoint(folder / "dim30.pt", DDPG(DDPGConfig(obs_dim=30)), CheckpointMetadata(obs_layout=(*layout, "extra")))
+    cases["wrong_obs_dim"] = (folder / "dim30.pt", CHECKPOINT_WORDS["wrong_obs_dim"])
+    del payload["actor"]
+    torch.save(payload, folder / "noactor.pt")
+    cases["no_actor"] = (folder / "noactor.pt", CHECKPOINT_WORDS["no_actor"])
+    torch.save(torch.zeros(3), folder / "tensor.pt")
+    cases["bare_tensor"] = (folder / "tensor.pt", CHECKPOINT_WORDS["bare_tensor"])
+    cases["directory"] = (folder, CHECKPOINT_WORDS["directory"])
+    return cases
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[subprocess.CompletedProcess[str], Path | None]]:
+    """Run every bad input through the CLI once (concurrently); key -> (process result, out dir or None)."""
+    tmp = tmp_path_factory.mktemp("bad_inputs")
+    jobs: dict[str, tuple[tuple[str, ...], Path | None]] = {}
+    for name, _field, _words, run in SCENARIO_CASES:
+        jobs[f"check:{name}"] = (("check", str(CORPUS / name)), None)
+        if run:
+            out = tmp / f"out_{name}"
+            jobs[f"run:{name}"] = (("run", str(CORPUS / name), "--controller", "tracking", "--out", str(out)), out)
+    for rel, _field, _words in PATH_CASES:
+        jobs[f"check:{rel}"] = (("check", str(HERE / rel)), None)
+        out = tmp / f"out_path_{Path(rel).name}"
+        jobs[f"run:{rel}"] = (("run", str(HERE / rel), "--controller", "tracking", "--out", str(out)), out)
+    ckpt = tmp / "ckpt"
+    ckpt.mkdir()
+    for key, (path, _words) in _make_checkpoints(ckpt).items():
+        out = tmp / f"out_ckpt_{key}"
+        jobs[f"ckpt:{key}"] = (("run", "paper_a_empty_curve", "--controller", "ddpg", "--policy", str(path),
+                                "--out", str(out)), out)
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        futures = {k: pool.submit(_cli, *args) for k, (args, _) in jobs.items()}
+        return {k: (f.result(), jobs[k][1]) for k, f in futures.items()}
+
+
+def _assert_one_line_error(res: subprocess.CompletedProcess[str], must: tuple[str, ...]) -> str:
+    assert "Traceback" not in res.stderr, res.stderr
+    assert res.returncode == 2, (res.returncode, res.stderr)
+    lines = res.stderr.splitlines()
+    assert len(lines) == 1, res.stderr
+    line = lines[0]
+    assert line.startswith("cosim: error: ")
+    for word in must:
+        assert word in line, f"{word!r} not in {line!r}"
+    return line
+
+
+def _assert_nothing_written(out: Path | None) -> None:
+    assert out is not None
+    assert not out.exists() or not any(out.iterdir()), sorted(out.iterdir())
+
+
+@pytest.mark.parametrize(("name", "field", "words", "run"), SCENARIO_CASES, ids=[c[0] for c in SCENARIO_CASES])
+def test_bad_scenario_is_one_clear_line(results: dict, name: str, field: str, words: tuple[str, ...],
+                                        run: bool) -> None:
+    path = str(CORPUS / name)
+    line = _assert_one_line_error(results[f"check:{name}"][0], (*words,))
+    # "file: field: reason" in that order
+    assert line.startswith(f"cosim: error: {path}: {field}: "), line
+    if run:
+        res, out = results[f"run:{name}"]
+        assert _assert_one_line_error(res, words) == line  # the same message from `run`
+        _assert_nothing_written(out)
+
+
+@pytest.mark.parametrize(("rel", "field", "words"), PATH_CASES, ids=[c[0] for c in PATH_CASES])
+def test_bad_path_is_one_clear_line(results: dict, rel: str, field: str, words: tuple[str, ...]) -> None:
+    for cmd in ("check", "run"):
+        res, out = results[f"{cmd}:{rel}"]
+        line = _assert_one_line_error(res, words)
+        assert line.startswith(f"cosim: error: {HERE / rel}: {field}: "), line
+        if cmd == "run":
+            _assert_nothing_written(out)
+
+
+CHECKPOINT_CASES = list(CHECKPOINT_WORDS)
+
+
+@pytest.mark.parametrize("key", CHECKPOINT_CASES)
+def test_bad_checkpoint_is_refused_before_sumo(results: dict, key: str) -> None:
+    words = CHECKPOINT_WORDS[key]
+    res, out = results[f"ckpt:{key}"]
+    line = _assert_one_line_error(res, words)
+    assert ".pt" in line or key == "directory"  # names the checkpoint file
+    assert len(line) < 400, line
+    assert res.stdout == ""  # no summary printed: SUMO never ran
+    _assert_nothing_written(out)
+
+
+def test_corpus_is_complete() -> None:
+    """Every corpus scenario is in the table (and at least 25 bad inputs are tried in all)."""
+    listed = {c[0] for c in SCENARIO_CASES}
+    on_disk = {p.name for p in CORPUS.glob("*.toml")}
+    assert on_disk == listed
+    assert len(SCENARIO_CASES) + len(PATH_CASES) + len(CHECKPOINT_CASES) >= 25
+
+
+def test_a_good_scenario_on_the_corpus_net_runs(tmp_path: Path) -> None:
+    """The corpus's user net is fine itself: with its real loop it checks and runs (so errors above are the file's)."""
+    scn = tmp_path / "square_ok.toml"
+    net = CORPUS / "nets" / "square.net.xml"
+    scn.write_text(f'track = "{net}"\nloop_edges = ["e", "n", "w", "s"]\nduration_s = 1.0\n[ego]\nstart_s_m = 50.0\n'
+                   '[traffic]\ncount = 3\n')
+    res = _cli("check", str(scn))
+    assert res.returncode == 0, res.stderr
+    assert "ok: square_ok (track square" in res.stdout
+    out = tmp_path / "out"
+    res = _cli("run", str(scn), "--controller", "tracking", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert (out / "trace.parquet").is_file()
