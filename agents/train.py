@@ -118,8 +118,8 @@ class TrainConfig:
     """Env steps per logged update window."""
     checkpoint_every: int = 10_000
     """Env steps between learner checkpoints (always one at the end)."""
-    fast_reset: bool = True
-    """Restart episodes inside the running SUMO simulation on empty tracks (see :func:`fast_reset`)."""
+    reuse_sumo: bool = True
+    """Restart episodes inside the running SUMO simulation on empty tracks (:meth:`cosim.world.World.restart_episode`)."""
     num_threads: int = 1
     """torch intra-op threads (1 is fastest for 400-300 MLPs with batch 64 on this CPU)."""
     progress: bool = True
@@ -193,49 +193,6 @@ def _write_json_atomic(obj: Any, path: Path) -> None:
     with os.fdopen(fd, "w") as f:
         json.dump(obj, f, indent=2, default=str)
     os.replace(tmp, path)
-
-
-def fast_reset(env: LoopTrackEnv, seed: int) -> tuple[np.ndarray, dict[str, Any]]:
-    """``env.reset(seed=seed)`` without restarting SUMO, for empty tracks (else a normal reset).
-
-    libsumo's ``simulation.start`` takes 0.2-0.8 s, i.e. as long as thousands of env steps; early in training,
-    episodes last a few dozen steps, so restarting SUMO each episode would dominate the wall time. On an
-    empty track (no traffic, no events, our own dynamics driving the ego) SUMO holds nothing but the ego, so
-    the episode can restart in the running simulation: this repeats :meth:`cosim.world.World.reset` except
-    ``session.start()`` (same start pose rule as the env: uniform along the loop with ``random_start``).
-    The observations equal those of a full reset (checked in ``tests/test_learning.py``).
-    """
-    from cosim import dynamics
-    from cosim.collisions import EventMonitor
-
-    w = env.world
-    scn = env.scenario
-    if w is None or w.ego_by_sumo or scn.traffic.count != 0 or scn.events:
-        return env.reset(seed=seed)
-    gym_reset_rng(env, seed)
-    start_s = float(env.np_random.uniform(0.0, w.track.length)) if env.random_start else scn.ego.start_s_m
-    w.monitor = EventMonitor()
-    w._pending = []
-    x, y, heading = w.track.pose_at(start_s, scn.ego.lateral_offset_m)
-    w.state = dynamics.initial_state(w.params, x, y, heading, scn.ego.speed_mps)
-    w._s0 = w.track.project(x, y, heading).s
-    w._s_prev = w._s0
-    w._progress = 0.0
-    w.state = dynamics.step(w.params, w.state, 0.0, 0.0, w.dt)
-    w.session.move_ego(w.state.x, w.state.y, w.state.yaw, w.state.speed)
-    w.session.step()
-    w._t0 = w.session.time
-    snap = w._observe(0.0, 0.0, False, ())
-    w.snapshot = snap
-    env._snap = snap
-    return env._obs(snap), env._info(snap)
-
-
-def gym_reset_rng(env: LoopTrackEnv, seed: int) -> None:
-    """Reseed the env's ``np_random`` exactly as ``gymnasium.Env.reset(seed=...)`` does."""
-    import gymnasium as gym
-
-    gym.Env.reset(env, seed=seed)
 
 
 def _episode_seed(seed: int, episode: int) -> int:
@@ -360,7 +317,7 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
     learner.buffer.rng = np.random.default_rng(np.random.SeedSequence([*seg_seed, 3]))
     explore = Exploration(cfg, learner.config, rng)
 
-    env = LoopTrackEnv(cfg.track, random_start=cfg.random_start)
+    env = LoopTrackEnv(cfg.track, random_start=cfg.random_start, reuse_sumo=cfg.reuse_sumo)
     if cfg.episode_s > 0:
         env.scenario = env.scenario.with_overrides(duration_s=min(cfg.episode_s, env.scenario.duration_s))
 
@@ -405,7 +362,6 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
     t_env += time.perf_counter() - t0
     ep_ret, ep_len, ep_t0 = 0.0, 0, wall()
     eval_due = False
-    reset = fast_reset if cfg.fast_reset else (lambda e, sd: e.reset(seed=sd))
     try:
         while step < cfg.steps:
             # act
@@ -454,7 +410,7 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                     run_eval()
                     eval_due = False
                 t0 = time.perf_counter()
-                obs, _info = reset(env, _episode_seed(cfg.seed, episode))
+                obs, _info = env.reset(seed=_episode_seed(cfg.seed, episode))
                 explore.reset()
                 dt = time.perf_counter() - t0
                 t_env += dt
@@ -511,7 +467,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         updates_per_step=args.updates_per_step, throttle_bias=args.throttle_bias, brake_prob=args.brake_prob,
         eps_start=args.eps_start, eps_end=args.eps_end, eps_decay_steps=args.eps_decay_steps,
         eval_every=args.eval_every, log_every=args.log_every, checkpoint_every=args.checkpoint_every,
-        num_threads=args.num_threads, fast_reset=not args.slow_reset, progress=not args.no_progress, ddpg=ddpg_over,
+        num_threads=args.num_threads, reuse_sumo=not args.slow_reset, progress=not args.no_progress, ddpg=ddpg_over,
     )
     res = train(cfg, Path(args.out), resume=Path(args.resume) if args.resume else None)
     fc = f"{res.first_clean_lap_wall_s:.0f} s (step {res.first_clean_lap_step})" if res.first_clean_lap_wall_s \

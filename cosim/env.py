@@ -43,12 +43,14 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         random_start: bool = False,
         warmup_s: float = 5.0,
         terminate_on_collision: bool = True,
+        reuse_sumo: bool = True,
         render_mode: str | None = None,
     ) -> None:
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
         self.opponents, self.focus, self.random_start = opponents, focus, random_start
         self.warmup_s = warmup_s
         self.terminate_on_collision = terminate_on_collision
+        self.reuse_sumo = reuse_sumo
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode {render_mode!r} not supported (only 'rgb_array')")
         self.render_mode = render_mode
@@ -59,21 +61,24 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         self._snap: Snapshot | None = None
         self._renderer: Any = None
 
-    def _make_world(self, seed: int) -> World:
-        scn = self.scenario
-        if self.random_start:
-            track_len = load_track(scn.track, scn.loop_edges).length
-            start = float(self.np_random.uniform(0.0, track_len))
-            scn = scn.with_overrides(ego={**scn.ego.model_dump(), "start_s_m": start})
-        if self.world is not None:
-            self.world.close()
-        return World(scn, seed=seed, focus=self.focus)
-
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
+        """New episode. On a track with no other vehicle the running simulation is reused
+        (:meth:`World.restart_episode`, identical to a restart); otherwise SUMO restarts with the seed."""
         super().reset(seed=seed)
         sumo_seed = int(seed) if seed is not None else int(self.np_random.integers(0, 2**31 - 1))
-        self.world = self._make_world(sumo_seed)
-        self._snap = self.world.reset()
+        scn = self.scenario
+        start = scn.ego.start_s_m
+        if self.random_start:
+            start = float(self.np_random.uniform(0.0, load_track(scn.track, scn.loop_edges).length))
+        if self.world is not None and self.world.alone and self.reuse_sumo:
+            self._snap = self.world.restart_episode(start)
+        else:
+            if self.world is not None:
+                self.world.close()
+            if start != scn.ego.start_s_m:
+                scn = scn.with_overrides(ego={**scn.ego.model_dump(), "start_s_m": start})
+            self.world = World(scn, seed=sumo_seed, focus=self.focus)
+            self._snap = self.world.reset()
         return self._obs(self._snap), self._info(self._snap)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:

@@ -102,18 +102,39 @@ class World:
         self.snapshot: Snapshot | None = None
 
     # ------------------------------------------------------------------------------------------------
+    @property
+    def alone(self) -> bool:
+        """True when SUMO holds nothing but our ego (no traffic, no named vehicles, ego not SUMO-driven)."""
+        scn = self.scenario
+        return not (self.ego_by_sumo or scn.vehicles or scn.traffic.vehicle_count(self.track.length))
+
     def reset(self) -> Snapshot:
         """(Re)start SUMO for this scenario and seed; the ego at its start pose. Returns the first snapshot."""
-        scn = self.scenario
         self.session.start()
+        return self._begin_episode(self.scenario.ego.start_s_m)
+
+    def restart_episode(self, start_s_m: float | None = None) -> Snapshot:
+        """A new episode in the running simulation, the ego at ``start_s_m`` [m] (default: the scenario's).
+
+        Only for a world that is :attr:`alone`: nothing else in SUMO remembers the last episode, so this
+        equals a full :meth:`reset` (tested) at a fraction of its cost; DDPG training restarts thousands of
+        short episodes this way.
+        """
+        if not self.alone:
+            raise ValueError(f"scenario {self.scenario.name!r}: restart_episode needs a track without other vehicles")
+        if not self.session.running:
+            self.session.start()
+        return self._begin_episode(self.scenario.ego.start_s_m if start_s_m is None else start_s_m)
+
+    def _begin_episode(self, start_s: float) -> Snapshot:
+        scn = self.scenario
         self.monitor = EventMonitor()
         self._pending = list(enumerate(scn.events))
-        x, y, heading = self.track.pose_at(scn.ego.start_s_m, scn.ego.lateral_offset_m)
+        x, y, heading = self.track.pose_at(start_s, scn.ego.lateral_offset_m)
         if self.ego_by_sumo:
             x, y, heading, _ = self.session.ego_pose()
         self.state = dynamics.initial_state(self.params, x, y, heading, scn.ego.speed_mps)
-        self._s0 = self.track.project(x, y, heading).s
-        self._s_prev = self._s0
+        self._s_prev = self.track.project(x, y, heading).s
         self._progress = 0.0
         if not self.ego_by_sumo:
             # the others were inserted and move during the next step: the ego coasts through it with them

@@ -4,7 +4,7 @@
 * :func:`test_shipped_policy_laps_oval`: the shipped policy's lap criteria on ``oval_empty``;
 * :func:`test_log_has_figure4_columns` and :func:`test_resume_continues_steps_and_log`: the training log
   and resuming;
-* :func:`test_fast_reset_matches_full_reset`: the SUMO-restart-free episode reset used in training.
+* :func:`test_restart_in_place_matches_full_reset`: the SUMO-restart-free episode reset used in training.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import pytest
 
 from agents.controllers import DEFAULT_POLICY
 from agents.ddpg import DDPG, load_checkpoint, load_learner
-from agents.train import LOG_NAME, TrainConfig, fast_reset, train
+from agents.train import LOG_NAME, TrainConfig, train
 from cosim.env import LoopTrackEnv
 from cosim.observation import observation_layout
 
@@ -122,17 +122,20 @@ def test_resume_continues_steps_and_log(tmp_path: Path) -> None:
     assert meta2.steps == 1200 and meta2.extra["wall_s"] >= meta.extra["wall_s"]
 
 
-def test_fast_reset_matches_full_reset() -> None:
-    env = LoopTrackEnv("oval_empty", random_start=True)
+def test_restart_in_place_matches_full_reset() -> None:
+    """An env that reuses the running SUMO on an empty track gives what a full SUMO restart gives."""
+    reused = LoopTrackEnv("oval_empty", random_start=True)
+    fresh = LoopTrackEnv("oval_empty", random_start=True, reuse_sumo=False)
     try:
-        env.reset(seed=0)
+        reused.reset(seed=0)
         for _ in range(20):
-            env.step(np.array([0.1, 0.5]))
-        o1, _ = fast_reset(env, 123)
-        t1 = [env.step(np.array([0.05, 0.3]))[0] for _ in range(20)]
-        o2, _ = env.reset(seed=123)
-        t2 = [env.step(np.array([0.05, 0.3]))[0] for _ in range(20)]
+            reused.step(np.array([0.1, 0.5]))
+        o1, _ = reused.reset(seed=123)  # restarts in place
+        t1 = [reused.step(np.array([0.05, 0.3]))[0] for _ in range(20)]
+        o2, _ = fresh.reset(seed=123)
+        t2 = [fresh.step(np.array([0.05, 0.3]))[0] for _ in range(20)]
     finally:
-        env.close()
-    np.testing.assert_allclose(o1, o2, atol=1e-6)
-    np.testing.assert_allclose(np.array(t1), np.array(t2), atol=1e-5)
+        reused.close()
+        fresh.close()
+    np.testing.assert_array_equal(o1, o2)
+    np.testing.assert_array_equal(np.array(t1), np.array(t2))
