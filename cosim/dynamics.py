@@ -368,7 +368,11 @@ def step(params: VehicleParams, state: VehicleState, steer_cmd: float, accel_cmd
         # body forces and semi-implicit Euler
         f_res = f_roll + drag_k * vx * vx if vx > 0.0 else 0.0
         fy_front_body = fx_f * sd + fy_f * cd
-        ax = (fx_f * cd - fy_f * sd + fx_r - f_res) / m + vy * r
+        # below _V_KIN the lateral forces come from a fictitious slip speed: they must not brake the car
+        # (a steered car at rest pulls away); they blend in with the dynamic model up to _V_DYN
+        v_now = math.sqrt(vx * vx + vy * vy)
+        w_tyre = 0.0 if v_now <= _V_KIN else (1.0 if v_now >= _V_DYN else (v_now - _V_KIN) / (_V_DYN - _V_KIN))
+        ax = (fx_f * cd - w_tyre * fy_f * sd + fx_r - f_res) / m + vy * r
         ay = (fy_front_body + fy_r) / m - vx * r
         r_dyn = r + h * (lf * fy_front_body - lr * fy_r) / iz
         vy_dyn = vy + h * ay

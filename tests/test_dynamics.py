@@ -310,5 +310,7 @@ def test_random_commands_keep_state_finite(v0, mu, dt, commands):
             assert params.rpm_idle <= s.rpm <= params.rpm_redline
             assert 1 <= s.gear <= len(params.gear_ratios)
             assert abs(s.steer_angle) <= params.max_steer + 1e-12
-            assert min(s.wheel_spin) > -1.0  # no wheel turns backwards (beyond a yaw-rate offset)
+            # no wheel turns backwards beyond the offset a yaw rate gives the two sides of an axle
+            yaw_offset = abs(s.yaw_rate) * 0.5 * params.track_width / params.wheel_radius
+            assert min(s.wheel_spin) > -1.0 - yaw_offset
             assert s.speed < 100.0
