@@ -30,7 +30,12 @@ def load_policy(path: str | Path | None = None) -> DDPGController:
     path = Path(path) if path else DEFAULT_POLICY
     if not path.exists():
         raise CheckpointError(f"{path}: no such checkpoint (train one with `cosim train`, or pass --policy)")
-    policy, meta = load_checkpoint(path)
+    if path.is_dir():
+        raise CheckpointError(f"{path}: is a directory, not a checkpoint file")
+    try:
+        policy, meta = load_checkpoint(path)
+    except CheckpointError as exc:
+        raise CheckpointError(_short_reason(path, str(exc))) from None
     try:
         focus, opponents = layout_flags(tuple(meta.obs_layout))
     except ValueError as exc:
@@ -40,6 +45,25 @@ def load_policy(path: str | Path | None = None) -> DDPGController:
         return observation_vector(s, focus, opponents)
 
     return DDPGController(policy, obs_fn)
+
+
+_TORCH_ZIP_MAGIC = b"PK\x03\x04"  # torch.save writes a zip archive
+_PICKLE_MAGIC = b"\x80"  # the legacy (pre-zip) torch.save format starts with a pickle protocol byte
+
+
+def _short_reason(path: Path, msg: str) -> str:
+    """One short line for an unreadable checkpoint (torch's own messages run to several sentences)."""
+    if "cannot read checkpoint" not in msg:
+        return msg
+    try:
+        with path.open("rb") as fh:
+            head = fh.read(4)
+    except OSError:
+        head = b""
+    if not (head.startswith(_TORCH_ZIP_MAGIC) or head.startswith(_PICKLE_MAGIC)):
+        return f"{path}: not a PyTorch checkpoint (no torch.save header; {path.stat().st_size} bytes)"
+    cut = msg.find(". ", msg.find("cannot read checkpoint"))
+    return msg[: cut + 1] if 0 < cut < 400 else msg[:400]
 
 
 def tracking_for(ctx: ControllerContext) -> PathTrackingController:
@@ -89,7 +113,8 @@ class FusionController:
         if self.authors_throttle:
             self.tracking.observe_applied(cmd.steer, cmd.accel)
         comps = dict(cmd.components)
-        comps["invalid_input"] = max(comps.get("invalid_input", 0.0), bad_obs, float(f.invalid))
+        comps["invalid_input"] = max(comps.get("invalid_input", 0.0), bad_obs, float(f.invalid),
+                                     p.components.get("invalid_input", 0.0))
         comps["apf_vehicles"] = float(f.n_vehicles)
         return Command(cmd.steer, cmd.accel, comps)
 

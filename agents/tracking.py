@@ -142,6 +142,9 @@ class PathTrackingController:
         self._applied_accel = None
         self._applied_steer = None
 
+        invalid = not (math.isfinite(float(sensors.angle)) and math.isfinite(float(sensors.track_pos))
+                       and math.isfinite(float(sensors.speed_x))
+                       and np.isfinite(np.asarray(sensors.wheel_spin_vel, dtype=float)).all())
         speed = _finite_or_zero(float(sensors.speed_x))  # [km/h]
         v_target = target_speed(steer_for_target, p)
         tau = base + (p.throttle_step if speed < v_target else -p.throttle_step)
@@ -165,5 +168,6 @@ class PathTrackingController:
                 "target_speed_kmh": v_target,
                 "launch_boost": boost,
                 "traction_cut": 1.0 if cut else 0.0,
+                "invalid_input": 1.0 if invalid else 0.0,
             },
         )

@@ -49,6 +49,8 @@ def _row(snap: Snapshot, components: dict[str, float]) -> dict[str, object]:
         "events": ";".join(snap.fired_events),
     }
     row.update(components)
+    # the world's flag (a non-finite command) and the controller's (a non-finite input) both count
+    row["invalid_input"] = snap.invalid_input or bool(components.get("invalid_input", 0.0))
     return row
 
 

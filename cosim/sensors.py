@@ -69,7 +69,14 @@ def opponent_sectors(
     bearing`` normalised to (-180, 180], ``sector = floor((180 + car_angle) / 10)``, reading = the smallest
     centre-to-centre distance in the sector, capped at 200 m. Plain floats: for the 10-60 cars in range a
     Python loop is several times faster than numpy on arrays this small.
+
+    Guards: a non-finite ego pose gives NaN in every sector (no valid reading: the APF counts them invalid);
+    cars at a non-finite or far position are skipped; a huge yaw is wrapped so the angle stays finite.
     """
+    if not (math.isfinite(ego_x) and math.isfinite(ego_y) and math.isfinite(ego_yaw)):
+        return np.full(N_SECTORS, np.nan)
+    if abs(ego_yaw) > 1.0e3:  # math.degrees would overflow; |yaw| <= 1000 rad is used exactly as given
+        ego_yaw = math.remainder(ego_yaw, 2.0 * math.pi)
     out = [SENSOR_RANGE_M] * N_SECTORS
     yaw_deg = math.degrees(ego_yaw)
     for x, y in zip(xs, ys, strict=True):
