@@ -11,7 +11,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from agents.apf import PAPER_APF, APFParams, apf_paper
+import numpy as np
+
+from agents.apf import PAPER_APF, APFParams, apf_exact, apf_paper
 from agents.base import Command, Controller
 from agents.ddpg import CheckpointError, DDPGController, load_checkpoint
 from agents.fusion import PAPER_WEIGHTS, FusionWeights, fuse
@@ -83,15 +85,19 @@ class FusionController:
     path-tracking speed rule integrates from the fused command actually applied, as in the authors' code
     (used by ``fusion``); without it tau_p integrates its own previous value (used by ``apf_tracking``,
     where feeding back a command half made of tau_p would let the throttle decay towards zero).
+    ``exact_apf`` swaps the paper's sector sums for the exact-geometry APF (true bearing, body-to-body gap,
+    a 50 m cut-off): see :func:`agents.apf.apf_exact`.
     """
 
     drives_in_sumo = False
     needs_range_finders = True
 
     def __init__(self, name: str, policy: DDPGController | None, tracking: PathTrackingController,
-                 weights: FusionWeights, apf: APFParams = PAPER_APF, authors_throttle: bool = True) -> None:
+                 weights: FusionWeights, apf: APFParams = PAPER_APF, authors_throttle: bool = True,
+                 exact_apf: bool = False) -> None:
         self.name, self.policy, self.tracking, self.weights, self.apf = name, policy, tracking, weights, apf
         self.authors_throttle = authors_throttle
+        self.exact_apf = exact_apf
         if policy is None and weights.alpha != 0.0:
             raise ValueError("a fusion without a policy needs alpha = 0")
         self.needs_range_finders = policy is not None
@@ -107,7 +113,11 @@ class FusionController:
             delta_l, tau_l, bad_obs = lc["delta_l"], lc["tau_l"], lc.get("invalid_obs", 0.0)
         else:
             delta_l, tau_l, bad_obs = 0.0, 0.0, 0.0
-        f = apf_paper(sensors.opponents, self.apf)
+        if self.exact_apf:
+            near = np.asarray(sensors.nearby, dtype=float).reshape(-1, 3)
+            f = apf_exact(near[:, :2], near[:, 2], self.apf)
+        else:
+            f = apf_paper(sensors.opponents, self.apf)
         p = self.tracking.act(sensors)
         cmd = fuse(delta_l, tau_l, f.delta_f, f.tau_f, p.components["delta_p"], p.components["tau_p"], self.weights)
         if self.authors_throttle:
@@ -122,6 +132,13 @@ class FusionController:
 @register("fusion", "the paper's method: DDPG + APF + path tracking, alpha=0.4 beta=0.3 lambda=0.3")
 def make_fusion(ctx: ControllerContext) -> Controller:
     return FusionController("fusion", load_policy(ctx.policy_path), tracking_for(ctx), PAPER_WEIGHTS)
+
+
+@register("fusion_exact", "the fusion with the exact-geometry APF (true bearings, body gaps, 50 m cut-off)")
+def make_fusion_exact(ctx: ControllerContext) -> Controller:
+    return FusionController(
+        "fusion_exact", load_policy(ctx.policy_path), tracking_for(ctx), PAPER_WEIGHTS, exact_apf=True
+    )
 
 
 @register("ddpg", "the shipped DDPG policy alone")

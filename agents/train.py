@@ -50,7 +50,7 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypedDict
 
 import numpy as np
 import pandas as pd
@@ -269,6 +269,19 @@ class Exploration:
 
 
 # --------------------------------------------------------------------------------------------- training
+class _Window(TypedDict):
+    """Counters of one logging window (``log_every`` env steps) of :func:`train`."""
+
+    t0: float  # perf_counter at the window's start [s]
+    env: float  # time in the environment [s]
+    learn: float  # time in learner updates [s]
+    steps: int
+    updates: int
+    q: list[float]  # per-update q_mean
+    cl: list[float]  # per-update critic loss
+    al: list[float]  # per-update actor loss
+
+
 def _metadata(cfg: TrainConfig, learner: DDPG, step: int, extra: dict[str, Any]) -> CheckpointMetadata:
     return CheckpointMetadata(
         obs_layout=observation_layout(), obs_normalisation=normalisation(),
@@ -323,7 +336,7 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
 
     t_start = time.perf_counter()
     t_env = t_learn = 0.0
-    win = {"t0": t_start, "env": 0.0, "learn": 0.0, "steps": 0, "updates": 0, "q": [], "cl": [], "al": []}
+    win: _Window = {"t0": t_start, "env": 0.0, "learn": 0.0, "steps": 0, "updates": 0, "q": [], "cl": [], "al": []}
     update_credit = 0.0
     last_eval: dict[str, Any] = {}
     ckpt_path, best_path, log_path = out / CKPT_NAME, out / BEST_NAME, out / LOG_NAME

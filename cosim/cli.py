@@ -62,7 +62,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     for name in args.scenarios:
         scn = load_scenario(name)
         track = load_track(scn.track, scn.loop_edges)
-        p = VehicleParams(**scn.ego.vehicle)
+        p = VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle))  # validated by EgoSpec
         check_against_track(scn, track, p.length, p.width)
         print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {track.lanes} lanes)")
     return 0

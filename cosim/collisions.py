@@ -76,13 +76,17 @@ def box_gap(a: Box, b: Box) -> float:
 
 @dataclass(frozen=True, slots=True)
 class Contact:
-    """This step's proximity figures: partners in contact, nearest gap [m] and time-to-collision [s]."""
+    """This step's proximity figures: partners in contact, nearest gap [m] and time-to-collision [s].
+
+    ``gaps`` holds every neighbour's body-to-body gap [m] in the order of ``Neighbours.ids``.
+    """
 
     partners: tuple[str, ...]
     nearest_gap_m: float
     nearest_id: str
     ttc_s: float
     rel_speeds: tuple[float, ...]
+    gaps: tuple[float, ...] = ()
 
 
 def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact_margin_m: float = 10.0) -> Contact:
@@ -96,6 +100,7 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
     """
     partners: list[str] = []
     rel: list[float] = []
+    gaps: list[float] = []
     best_gap, best_id, ttc = NO_GAP_M, "", NO_TTC_S
     ego_half_diag = 0.5 * math.hypot(ego.length, ego.width)
     cos, sin, hypot = math.cos, math.sin, math.hypot
@@ -112,12 +117,13 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
                 rel.append(hypot(rvx, rvy))
         else:
             gap = dist - reach
+        gaps.append(gap)
         if gap < best_gap:
             best_gap, best_id = gap, vid
         closing = -(dx * rvx + dy * rvy) / max(dist, 1e-6)  # > 0 when approaching [m/s]
         if closing > 1e-3 and gap / closing < ttc:
             ttc = gap / closing
-    return Contact(tuple(partners), best_gap, best_id, ttc, tuple(rel))
+    return Contact(tuple(partners), best_gap, best_id, ttc, tuple(rel), tuple(gaps))
 
 
 @dataclass(frozen=True, slots=True)

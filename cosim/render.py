@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import matplotlib
 
@@ -16,6 +16,7 @@ from cosim.geometry import Track  # noqa: E402
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     from cosim.world import Snapshot
 
@@ -55,15 +56,20 @@ class TopDownRenderer:
         st, nb = snap.ego, snap.neighbours
         for i in range(len(nb)):
             box = Box(float(nb.x[i]), float(nb.y[i]), float(nb.yaw[i]), float(nb.length[i]), float(nb.width[i]))
-            self._patches.append(self.ax.add_patch(_box_patch(box, "tab:blue")))
+            patch = _box_patch(box, "tab:blue")
+            self.ax.add_patch(patch)
+            self._patches.append(patch)
         ego = Box(st.x, st.y, st.yaw, ego_length, ego_width)
-        self._patches.append(self.ax.add_patch(_box_patch(ego, "tab:red")))
+        patch = _box_patch(ego, "tab:red")
+        self.ax.add_patch(patch)
+        self._patches.append(patch)
         h = self.window / 2
         self.ax.set_xlim(st.x - h, st.x + h)
         self.ax.set_ylim(st.y - h, st.y + h)
         self.ax.set_title(f"t={snap.time:5.1f} s  v={st.speed * 3.6:5.1f} km/h  e={snap.proj.e:+.2f} m", fontsize=8)
         self.fig.canvas.draw()
-        buf = np.asarray(self.fig.canvas.buffer_rgba())
+        # matplotlib.use("Agg") above: the figure's canvas is an Agg canvas
+        buf = np.asarray(cast("FigureCanvasAgg", self.fig.canvas).buffer_rgba())
         return np.ascontiguousarray(buf[..., :3])
 
     def close(self) -> None:

@@ -13,11 +13,13 @@ from __future__ import annotations
 import math
 import tomllib
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal, cast
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 if TYPE_CHECKING:
+    from pydantic_core import ErrorDetails
+
     from cosim.geometry import Track
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "scenarios"
@@ -46,11 +48,11 @@ class VehicleOverrides(_Frozen):
 
 
 class EgoSpec(_Frozen):
-    start_s_m: NonNegFloat = Field(0.0, description="ego start: arc length along the loop [m]")
-    lateral_offset_m: FiniteFloat = Field(0.0, description="ego start: offset from the axis, + left [m]")
-    speed_mps: NonNegFloat = Field(10.0, description="ego start speed [m/s]")
+    start_s_m: NonNegFloat = Field(default=0.0, description="ego start: arc length along the loop [m]")
+    lateral_offset_m: FiniteFloat = Field(default=0.0, description="ego start: offset from the axis, + left [m]")
+    speed_mps: NonNegFloat = Field(default=10.0, description="ego start speed [m/s]")
     target_speed_mps: PosFloat | None = Field(
-        None, description="cruise speed for the path-tracking speed rule [m/s]; default 0.8 x speed limit"
+        default=None, description="cruise speed for the path-tracking speed rule [m/s]; default 0.8 x speed limit"
     )
     vehicle: dict[str, float] = Field(default_factory=dict, description="VehicleParams overrides")
 
@@ -69,7 +71,7 @@ class EgoSpec(_Frozen):
             if not math.isfinite(value):
                 raise ValueError(f"{key} must be finite (got {value!r})")
         try:
-            VehicleParams(**v)
+            VehicleParams(**cast("dict[str, Any]", v))  # names checked above, values by VehicleParams
         except (TypeError, ValueError) as exc:
             raise ValueError(f"{str(exc).removeprefix('VehicleParams.')} (got {v})") from None
         return v
@@ -77,18 +79,18 @@ class EgoSpec(_Frozen):
 
 class TrafficSpec(_Frozen):
     count: Annotated[int, Field(ge=0, le=2000)] | None = Field(
-        None, description="number of background vehicles (or give density_per_km)"
+        default=None, description="number of background vehicles (or give density_per_km)"
     )
-    density_per_km: NonNegFloat | None = Field(None, description="background vehicles per km of loop")
-    speed_factor: PosFloat = Field(0.85, description="mean desired speed / speed limit [-]")
-    speed_dev: NonNegFloat = Field(0.1, description="std. dev. of the speed factor [-]")
-    sigma: Annotated[float, Field(ge=0, le=1)] = Field(0.5, description="Krauss driver imperfection [-]")
+    density_per_km: NonNegFloat | None = Field(default=None, description="background vehicles per km of loop")
+    speed_factor: PosFloat = Field(default=0.85, description="mean desired speed / speed limit [-]")
+    speed_dev: NonNegFloat = Field(default=0.1, description="std. dev. of the speed factor [-]")
+    sigma: Annotated[float, Field(ge=0, le=1)] = Field(default=0.5, description="Krauss driver imperfection [-]")
     lane_weights: list[NonNegFloat] | None = Field(
-        None, description="relative share of vehicles per lane index (0 = rightmost); default uniform"
+        default=None, description="relative share of vehicles per lane index (0 = rightmost); default uniform"
     )
-    clear_ahead_m: NonNegFloat = Field(40.0, description="no background car within this gap ahead of the ego at start [m]")
-    clear_behind_m: NonNegFloat = Field(20.0, description="no background car within this gap behind the ego at start [m]")
-    lane_change: bool = Field(True, description="background cars may change lanes")
+    clear_ahead_m: NonNegFloat = Field(default=40.0, description="no background car within this gap ahead of the ego at start [m]")
+    clear_behind_m: NonNegFloat = Field(default=20.0, description="no background car within this gap behind the ego at start [m]")
+    lane_change: bool = Field(default=True, description="background cars may change lanes")
 
     @model_validator(mode="after")
     def _count_or_density(self) -> TrafficSpec:
@@ -110,10 +112,10 @@ class TrafficSpec(_Frozen):
 class NamedVehicle(_Frozen):
     id: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")]
     ahead_m: FiniteFloat = Field(description="gap along the loop from the ego, negative = behind [m]")
-    lane: Annotated[int, Field(ge=0)] = Field(1, description="lane index, 0 = rightmost")
-    speed_mps: NonNegFloat = Field(10.0, description="initial and desired speed [m/s]")
-    keep_speed: bool = Field(True, description="hold speed_mps as its maximum (a slow or stopped car)")
-    lane_change: bool = Field(False, description="may change lanes on its own")
+    lane: Annotated[int, Field(ge=0)] = Field(default=1, description="lane index, 0 = rightmost")
+    speed_mps: NonNegFloat = Field(default=10.0, description="initial and desired speed [m/s]")
+    keep_speed: bool = Field(default=True, description="hold speed_mps as its maximum (a slow or stopped car)")
+    lane_change: bool = Field(default=False, description="may change lanes on its own")
 
 
 class EventSpec(_Frozen):
@@ -121,13 +123,13 @@ class EventSpec(_Frozen):
     action: Literal["change_lane", "set_speed", "stop"] = Field(
         description="change_lane (to lane), set_speed (to speed_mps within SUMO's limits), stop (brake to 0)"
     )
-    at_s: NonNegFloat | None = Field(None, description="simulation time that triggers the event [s]")
+    at_s: NonNegFloat | None = Field(default=None, description="simulation time that triggers the event [s]")
     when_gap_m: NonNegFloat | None = Field(
-        None, description="trigger when the vehicle is at most this far ahead of the ego along the loop [m]"
+        default=None, description="trigger when the vehicle is at most this far ahead of the ego along the loop [m]"
     )
-    lane: Annotated[int, Field(ge=0)] | None = Field(None, description="target lane for change_lane")
-    speed_mps: NonNegFloat | None = Field(None, description="target speed for set_speed [m/s]")
-    duration_s: NonNegFloat = Field(2.0, description="time a change_lane holds the target lane [s]")
+    lane: Annotated[int, Field(ge=0)] | None = Field(default=None, description="target lane for change_lane")
+    speed_mps: NonNegFloat | None = Field(default=None, description="target speed for set_speed [m/s]")
+    duration_s: NonNegFloat = Field(default=2.0, description="time a change_lane holds the target lane [s]")
 
     @model_validator(mode="after")
     def _trigger_and_args(self) -> EventSpec:
@@ -142,7 +144,7 @@ class EventSpec(_Frozen):
 
 class SumoSpec(_Frozen):
     lateral_resolution_m: NonNegFloat = Field(
-        0.0, description="sublane model resolution [m]; 0 = off (about 3x slower when on)"
+        default=0.0, description="sublane model resolution [m]; 0 = off (about 3x slower when on)"
     )
     extra_options: list[str] = Field(default_factory=list, description="further sumo command-line options")
 
@@ -161,21 +163,21 @@ class Scenario(_Frozen):
     """One episode: a track, traffic, named vehicles and events. Frozen once loaded."""
 
     name: str = Field(description="scenario name (default: the file stem)")
-    description: str = Field("", description="one line: what this scenario tests")
+    description: str = Field(default="", description="one line: what this scenario tests")
     track: str = Field(description="bundled track name or a path to a SUMO .net.xml")
-    loop_edges: list[str] | None = Field(None, description="ordered loop edges for a user net; None = find it")
-    duration_s: PosFloat = Field(60.0, description="episode time limit [s]")
+    loop_edges: list[str] | None = Field(default=None, description="ordered loop edges for a user net; None = find it")
+    duration_s: PosFloat = Field(default=60.0, description="episode time limit [s]")
     step_length_s: Annotated[float, Field(gt=0, le=1.0, allow_inf_nan=False)] = Field(
-        0.1, description="SUMO and control step [s]"
+        default=0.1, description="SUMO and control step [s]"
     )
-    seed: Annotated[int, Field(ge=0)] = Field(0, description="default seed (the CLI's --seed overrides it)")
+    seed: Annotated[int, Field(ge=0)] = Field(default=0, description="default seed (the CLI's --seed overrides it)")
     ego: EgoSpec = Field(default_factory=EgoSpec)
     traffic: TrafficSpec = Field(default_factory=TrafficSpec)
     vehicles: list[NamedVehicle] = Field(default_factory=list)
     events: list[EventSpec] = Field(default_factory=list)
     sumo: SumoSpec = Field(default_factory=SumoSpec)
     bounds: BoundsSpec = Field(default_factory=BoundsSpec)
-    source: str = Field("", description="file the scenario was read from (set by the loader)")
+    source: str = Field(default="", description="file the scenario was read from (set by the loader)")
 
     @field_validator("duration_s")
     @classmethod
@@ -206,7 +208,7 @@ class Scenario(_Frozen):
         return Scenario.model_validate(data)
 
 
-def _loc(err: dict) -> str:
+def _loc(err: ErrorDetails) -> str:
     parts: list[str] = []
     for p in err.get("loc", ()):
         if isinstance(p, int):
@@ -216,7 +218,7 @@ def _loc(err: dict) -> str:
     return ".".join(parts) or "(top level)"
 
 
-def _reason(err: dict) -> str:
+def _reason(err: ErrorDetails) -> str:
     msg = str(err.get("msg", "invalid"))
     if err.get("type") == "extra_forbidden":
         return "unknown key"

@@ -28,6 +28,7 @@ FOCUS_ANGLES_DEG: tuple[float, ...] = (-2, -1, 0, 1, 2)
 SENSOR_RANGE_M = 200.0
 N_SECTORS = 36
 SECTOR_DEG = 10.0
+NEARBY_RANGE_M = 50.0  # gap within which TorcsSensors.nearby lists a vehicle [m]
 
 
 @dataclass(frozen=True, slots=True)
@@ -48,6 +49,9 @@ class TorcsSensors:
     dist_from_start: float = 0.0
     valid: bool = True
     extras: dict[str, float] = field(default_factory=dict)
+    nearby: tuple[tuple[float, float, float], ...] = ()
+    """Vehicles within ``NEARBY_RANGE_M`` (body-to-body gap): (x forward [m], y left [m], gap [m]) of each
+    centre in the ego's body frame. Not a TORCS sensor: the exact-geometry APF reads it."""
 
 
 def empty_opponents() -> np.ndarray:

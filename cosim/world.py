@@ -24,6 +24,7 @@ from cosim.geometry import Projection, Track
 from cosim.scenario import Scenario, check_against_track
 from cosim.sensors import (
     FOCUS_ANGLES_DEG,
+    NEARBY_RANGE_M,
     SENSOR_RANGE_M,
     TRACK_ANGLES_DEG,
     TorcsSensors,
@@ -188,6 +189,9 @@ class World:
             if self.focus
             else None
         )
+        c, s = math.cos(st.yaw), math.sin(st.yaw)
+        ego_box = Box(st.x, st.y, st.yaw, self.params.length, self.params.width)
+        contact = check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
         sensors = TorcsSensors(
             angle=proj.heading_error,
             track_pos=track_pos,
@@ -202,10 +206,12 @@ class World:
             focus=focus,
             dist_from_start=self._progress,
             valid=not invalid,
+            nearby=tuple(
+                ((nb.x[i] - st.x) * c + (nb.y[i] - st.y) * s, (nb.y[i] - st.y) * c - (nb.x[i] - st.x) * s, g)
+                for i, g in enumerate(contact.gaps)
+                if g < NEARBY_RANGE_M
+            ),
         )
-        c, s = math.cos(st.yaw), math.sin(st.yaw)
-        ego_box = Box(st.x, st.y, st.yaw, self.params.length, self.params.width)
-        contact = check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
         sumo_partners = self.session.sumo_collisions() if contact.partners else []
         t = self.session.time - self._t0
         new_col, new_off = self.monitor.update(t, contact, sumo_partners, track_pos)
