@@ -149,14 +149,13 @@ class SumoSpec(_Frozen):
     extra_options: list[str] = Field(default_factory=list, description="further sumo command-line options")
 
 
-class BoundsSpec(_Frozen):
-    """What the regression suite asserts for this scenario (per run, per controller listed)."""
+class Bounds(_Frozen):
+    """What the regression suite asserts for one controller in this scenario, per run and seed."""
 
-    controllers: list[str] = Field(default_factory=lambda: ["fusion"])
-    max_collisions: Annotated[int, Field(ge=0)] | None = None
-    max_offroad_events: Annotated[int, Field(ge=0)] | None = None
-    max_lat_dev_m: PosFloat | None = None
-    min_distance_m: NonNegFloat | None = None
+    max_collisions: Annotated[int, Field(ge=0)] | None = Field(default=None, description="collision events")
+    max_offroad_events: Annotated[int, Field(ge=0)] | None = Field(default=None, description="off-road events")
+    max_lat_dev_m: PosFloat | None = Field(default=None, description="largest |lateral deviation| [m]")
+    min_distance_m: NonNegFloat | None = Field(default=None, description="distance driven at least [m]")
 
 
 class Scenario(_Frozen):
@@ -176,7 +175,9 @@ class Scenario(_Frozen):
     vehicles: list[NamedVehicle] = Field(default_factory=list)
     events: list[EventSpec] = Field(default_factory=list)
     sumo: SumoSpec = Field(default_factory=SumoSpec)
-    bounds: BoundsSpec = Field(default_factory=BoundsSpec)
+    bounds: dict[str, Bounds] = Field(
+        default_factory=dict, description="controller name -> the bounds the regression suite asserts"
+    )
     source: str = Field(default="", description="file the scenario was read from (set by the loader)")
 
     @field_validator("duration_s")

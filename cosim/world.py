@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any, cast
 
 import numpy as np
 
@@ -86,7 +87,7 @@ class World:
         self.scenario = scenario
         self.seed = scenario.seed if seed is None else seed
         self.track: Track = load_track(scenario.track, scenario.loop_edges)
-        self.params = dynamics.VehicleParams(**scenario.ego.vehicle) if scenario.ego.vehicle else dynamics.VehicleParams()
+        self.params = dynamics.VehicleParams(**cast("dict[str, Any]", scenario.ego.vehicle))
         check_against_track(scenario, self.track, self.params.length, self.params.width)
         self.ego_by_sumo = ego_by_sumo
         self.focus = focus
@@ -96,8 +97,8 @@ class World:
             scenario, self.track, self.seed, self.params.length, self.params.width,
             ego_by_sumo=ego_by_sumo, backend=backend, gui=gui,
         )
-        self._angles = np.asarray(TRACK_ANGLES_DEG, dtype=float)
-        self._focus_angles = np.asarray(FOCUS_ANGLES_DEG, dtype=float)
+        self._angles = TRACK_ANGLES_DEG
+        self._focus_angles = FOCUS_ANGLES_DEG
         self.monitor = EventMonitor()
         self.state: dynamics.VehicleState | None = None
         self.snapshot: Snapshot | None = None

@@ -47,8 +47,7 @@ TOLERANCES: dict[str, tuple[float, float]] = {
 
 
 def controllers_for(scenario: str) -> list[str]:
-    bounds = load_scenario(scenario).bounds.controllers
-    return sorted({"fusion", "sumo", *bounds})
+    return sorted({"fusion", "sumo", *load_scenario(scenario).bounds})
 
 
 @pytest.fixture(scope="session")
@@ -82,21 +81,21 @@ def test_fusion_is_safe_in_the_paper_scenes(results, scenario: str, seed: int) -
 
 @pytest.mark.parametrize("scenario", EXTENDED)
 def test_extended_scenarios_keep_their_stated_bounds(results, scenario: str) -> None:
-    b = load_scenario(scenario).bounds
+    bounds = load_scenario(scenario).bounds
+    assert bounds, f"{scenario}: the scenario file states no [bounds.CONTROLLER] table"
     problems = []
-    for ctrl in b.controllers:
+    for ctrl, b in bounds.items():
         for seed in SEEDS:
             r = _row(results, scenario, ctrl, seed)
-            if b.max_collisions is not None and r["collisions"] > b.max_collisions:
-                problems.append(f"{ctrl} seed {seed}: collisions {r['collisions']} > bound {b.max_collisions}")
-            if b.max_offroad_events is not None and r["offroad_events"] > b.max_offroad_events:
-                problems.append(
-                    f"{ctrl} seed {seed}: offroad_events {r['offroad_events']} > bound {b.max_offroad_events}"
-                )
-            if b.max_lat_dev_m is not None and r["lat_dev_max_m"] > b.max_lat_dev_m:
-                problems.append(f"{ctrl} seed {seed}: lat_dev_max_m {r['lat_dev_max_m']:.2f} > {b.max_lat_dev_m}")
-            if b.min_distance_m is not None and r["distance_m"] < b.min_distance_m:
-                problems.append(f"{ctrl} seed {seed}: distance_m {r['distance_m']:.0f} < {b.min_distance_m}")
+            checks = (
+                ("collisions", b.max_collisions, r["collisions"] > (b.max_collisions or 0)),
+                ("offroad_events", b.max_offroad_events, r["offroad_events"] > (b.max_offroad_events or 0)),
+                ("lat_dev_max_m", b.max_lat_dev_m, r["lat_dev_max_m"] > (b.max_lat_dev_m or 0.0)),
+                ("distance_m", b.min_distance_m, r["distance_m"] < (b.min_distance_m or 0.0)),
+            )
+            for metric, bound, broken in checks:
+                if bound is not None and broken:
+                    problems.append(f"{ctrl} seed {seed}: {metric} {r[metric]:.4g} breaks the bound {bound}")
     assert not problems, f"{scenario}: " + "; ".join(problems)
 
 
