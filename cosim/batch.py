@@ -46,6 +46,7 @@ from typing import Any
 import pandas as pd
 
 from cosim.metrics import SUMMARY_COLUMNS
+from cosim.runner import OutputError, check_writable
 
 FAULT_ENV = "COSIM_BATCH_FAULT"
 FAULTS = ("kill", "segfault", "exit", "hang", "raise")
@@ -55,6 +56,12 @@ DEFAULT_MAX_TASKS_PER_CHILD = 50
 
 class BackendUnavailable(RuntimeError):
     """The requested backend cannot be used here (e.g. Ray is not installed)."""
+
+
+class _ResultWriteError(OSError):
+    """Raised in a worker when writing a finished run's result fails (reported apart from run failures)."""
+
+
 
 
 @dataclass(frozen=True)
@@ -200,7 +207,10 @@ def execute_job(job: Job, out_dir: Path | str | None) -> tuple[dict[str, object]
     res = run_episode(scn, job.controller, job.seed, duration_s=job.duration_s, policy_path=job.policy_path)
     t2 = time.perf_counter()
     if out_dir is not None:
-        write_result(res, run_dir(out_dir, job))
+        try:
+            write_result(res, run_dir(out_dir, job))
+        except OSError as exc:
+            raise _ResultWriteError(exc.errno, f"writing {run_dir(out_dir, job)} failed: {exc}") from None
     t3 = time.perf_counter()
     start, close = _TIMES.get("sumo_start_s", 0.0), _TIMES.get("sumo_close_s", 0.0)
     timings = {
@@ -229,6 +239,8 @@ def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
         try:
             summary, timings, _ = execute_job(job, out_dir)
             msg: tuple[Any, ...] = ("done", summary, timings)
+        except _ResultWriteError as exc:
+            msg = ("write_error", str(exc.strerror), "")
         except BaseException as exc:  # noqa: BLE001 - everything a run raises is that run's failure
             msg = ("error", f"{type(exc).__name__}: {exc}", traceback.format_exc())
         try:
@@ -257,7 +269,10 @@ def write_failed(out_dir: Path, job: Job, reason: str, wall_time_s: float) -> di
     for stale in ("trace.parquet", "collisions.parquet"):  # from an earlier attempt of this run
         (d / stale).unlink(missing_ok=True)
     row = failed_summary(job, reason, wall_time_s)
-    write_parquet_atomic(pd.DataFrame([row]), d / "summary.parquet")
+    try:
+        write_parquet_atomic(pd.DataFrame([row]), d / "summary.parquet")
+    except OSError as exc:
+        raise OutputError(f"writing {d} failed: {exc}") from None
     return row
 
 
@@ -381,6 +396,8 @@ def _run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: floa
                         w.ready, w.start_s = True, now - w.t_spawn
                         if w.job is not None:
                             w.t_job = now  # the timeout counts from when the worker could start the run
+                    elif msg[0] == "write_error":
+                        raise OutputError(msg[1])
                     elif msg[0] in ("done", "error") and w.job is not None:
                         job, wall = w.job, now - w.t_job
                         w.job, w.tasks = None, w.tasks + 1
@@ -488,7 +505,10 @@ def _run_ray(jobs: Sequence[Job], out_dir: Path, workers: int | None, address: s
                     on_failed(job, f"{type(exc).__name__}: {lines[-1] if lines else exc}", now - t_sub)
                     continue
                 t_w = time.perf_counter()
-                write_result(EpisodeResult(out["trace"], out["summary"], out["collisions"]), run_dir(out_dir, job))
+                try:
+                    write_result(EpisodeResult(out["trace"], out["summary"], out["collisions"]), run_dir(out_dir, job))
+                except OSError as exc:
+                    raise OutputError(f"writing {run_dir(out_dir, job)} failed: {exc}") from None
                 timings = dict(out["timings"])
                 timings["write_s"] = time.perf_counter() - t_w
                 timings["process_start_s"] = startup if first else 0.0
@@ -532,7 +552,7 @@ def run_batch(
     if backend == "ray":
         _import_ray()
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    check_writable(out)
     jobs = dedupe(jobs)
     workers = workers or os.cpu_count() or 1
     todo = [j for j in jobs if not (resume and finished_status(out, j) not in (None, "failed"))]
@@ -565,11 +585,15 @@ def run_batch(
     old_term = None
     if hasattr(signal, "SIGTERM") and _in_main_thread():
         old_term = signal.signal(signal.SIGTERM, _raise_interrupt)
+    stopping = False  # an exception (interrupt, full disk) is on its way out: report it, not a follow-up
     try:
         if backend == "local":
             _run_local(todo, out, workers, timeout_s, max_tasks_per_child, on_done, on_failed)
         else:
             _run_ray(todo, out, workers, ray_address, timeout_s, on_done, on_failed)
+    except BaseException:
+        stopping = True
+        raise
     finally:
         if old_term is not None:
             signal.signal(signal.SIGTERM, old_term)
@@ -577,10 +601,15 @@ def run_batch(
         from cosim.runner import write_parquet_atomic
 
         summary = collect_summary(out, jobs)
-        write_parquet_atomic(summary, out / "summary.parquet")
         timings = pd.DataFrame(timing_rows)
-        if len(timings):
-            timings.to_csv(out / "timings.csv", index=False)
+        try:
+            write_parquet_atomic(summary, out / "summary.parquet")
+            if len(timings):
+                timings.to_csv(out / "timings.csv", index=False)
+        except OSError as exc:
+            # the per-run results are intact; only the concatenation is missing (--resume rebuilds it)
+            if not stopping:
+                raise OutputError(f"writing {out / 'summary.parquet'} failed: {exc}") from None
     summary.attrs["timings"] = timings
     return summary
 
@@ -636,6 +665,11 @@ def resolve_targets(
 def cmd_batch(args: argparse.Namespace) -> int:
     jobs, name = resolve_targets(args.targets, args.controllers, args.seeds, args.duration, args.policy)
     out = args.out or Path("runs") / name
+    try:
+        check_writable(Path(out))
+    except OutputError as exc:
+        print(f"cosim: error: {exc}", file=sys.stderr)
+        return 2
     print(f"batch: {len(jobs)} runs -> {out} ({args.backend}, {args.workers or os.cpu_count()} workers)",
           file=sys.stderr)
     try:
@@ -645,6 +679,11 @@ def cmd_batch(args: argparse.Namespace) -> int:
     except BackendUnavailable as exc:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return 2
+    except OutputError as exc:
+        kept = len(list(Path(out).glob("runs/*/summary.parquet")))
+        print(f"cosim: error: {exc}; the batch stopped, {kept} finished runs are kept in {out}/runs "
+              "(free space or fix the folder, then rerun with --resume)", file=sys.stderr)
+        return 1
     counts = summary["status"].value_counts().to_dict() if len(summary) else {}
     print(f"wrote {Path(out) / 'summary.parquet'}: {len(summary)} runs, " +
           ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))

@@ -19,10 +19,13 @@ EXIT_BAD_INPUT = 2
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
     from agents.ddpg import CheckpointError
+    from cosim.runner import OutputError
     from cosim.scenario import ScenarioError
     from cosim.tracks import TrackError
 
-    types: list[type[BaseException]] = [ScenarioError, TrackError, CheckpointError, KeyError, FileNotFoundError]
+    types: list[type[BaseException]] = [
+        ScenarioError, TrackError, CheckpointError, OutputError, KeyError, FileNotFoundError,
+    ]
     return tuple(types)
 
 

@@ -54,6 +54,21 @@ def _row(snap: Snapshot, components: dict[str, float]) -> dict[str, object]:
     return row
 
 
+class OutputError(OSError):
+    """Results cannot be written (unwritable folder, full disk); nothing already finished is lost."""
+
+
+def check_writable(out: Path) -> None:
+    """Create ``out`` and write a probe file in it, or raise :class:`OutputError` saying why not."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / f".write-probe-{os.getpid()}"
+        probe.write_bytes(b"ok")
+        probe.unlink()
+    except OSError as exc:
+        raise OutputError(f"{out}: results cannot be written there: {exc.strerror or exc}") from None
+
+
 def write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
     """Write a DataFrame to Parquet via a temporary file and ``os.replace`` (no half-written files)."""
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -90,6 +105,8 @@ def run_episode(
     """
     scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     seed = scn.seed if seed is None else seed
+    if out is not None:
+        check_writable(Path(out))  # before the run, not after it
     if duration_s is not None:
         scn = scn.with_overrides(duration_s=duration_s)
     t0 = time.perf_counter()
@@ -134,7 +151,10 @@ def run_episode(
     )
     result = EpisodeResult(trace, summary, collisions)
     if out is not None:
-        write_result(result, Path(out))
+        try:
+            write_result(result, Path(out))
+        except OSError as exc:
+            raise OutputError(f"writing the results to {out} failed: {exc}") from None
     return result
 
 
