@@ -54,6 +54,8 @@ SIN_PHI: np.ndarray = np.sin(SECTOR_PHI_RAD)
 COS_PHI: np.ndarray = np.cos(SECTOR_PHI_RAD)
 SIN_PHI.setflags(write=False)
 COS_PHI.setflags(write=False)
+_SIN_PHI: tuple[float, ...] = tuple(SIN_PHI.tolist())  # Python floats for the per-step loop in apf_paper
+_COS_PHI: tuple[float, ...] = tuple(COS_PHI.tolist())
 
 
 @dataclass(frozen=True)
@@ -106,22 +108,33 @@ class APFResult:
 
 
 def apf_paper(opponents: np.ndarray, params: APFParams = PAPER_APF) -> APFResult:
-    """The authors' sector sums (``paper`` preset) with counts; see :func:`repulsive_force_paper`."""
-    d = np.asarray(opponents, dtype=float).reshape(-1)
-    if d.shape[0] != N_SECTORS:
+    """The authors' sector sums (``paper`` preset) with counts; see :func:`repulsive_force_paper`.
+
+    A plain-Python loop over the 36 readings: about 3x faster than the equivalent ~10 numpy calls on an
+    array this small (the fusion calls it every step).
+    """
+    d = opponents
+    if type(d) is not np.ndarray or d.dtype != np.float64:
+        d = np.asarray(opponents, dtype=float)
+    if d.size != N_SECTORS:
         raise ValueError(f"opponents must have {N_SECTORS} sectors, got shape {np.shape(opponents)}")
-    finite = np.isfinite(d)
-    bad = ~finite | (d < 0.0)
-    # Out-of-range readings (and bad ones) count as "no vehicle"; guard the comparison against NaN.
-    present = ~bad & (np.where(finite, d, np.inf) < params.sensor_range_m)
-    n_invalid = int(np.count_nonzero(bad))
-    if not present.any():
+    rng, floor, neg_eta = params.sensor_range_m, params.min_distance_m, -params.eta
+    n_invalid = n = 0
+    s_sum = c_sum = 0.0
+    for x, sin_phi, cos_phi in zip(d.ravel().tolist(), _SIN_PHI, _COS_PHI, strict=True):
+        if x < rng:  # False for NaN and +inf
+            if x >= 0.0:  # a vehicle in range (finite, non-negative)
+                inv = (x if x > floor else floor) ** neg_eta
+                s_sum += sin_phi * inv
+                c_sum += cos_phi * inv
+                n += 1
+            else:  # negative (or -inf): no reading
+                n_invalid += 1
+        elif x != x or x == math.inf:  # NaN or +inf: no reading; finite >= range: no vehicle
+            n_invalid += 1
+    if n == 0:
         return APFResult(0.0, 0.0, 0, n_invalid)
-    dd = np.maximum(d[present], params.min_distance_m)
-    inv = dd ** (-params.eta)
-    delta_f = float(-params.k_fx * np.dot(SIN_PHI[present], inv))
-    tau_f = float(params.k_fy * np.dot(COS_PHI[present], inv))
-    return APFResult(delta_f, tau_f, int(np.count_nonzero(present)), n_invalid)
+    return APFResult(-params.k_fx * s_sum, params.k_fy * c_sum, n, n_invalid)
 
 
 def repulsive_force_paper(opponents: np.ndarray, params: APFParams = PAPER_APF) -> tuple[float, float]:

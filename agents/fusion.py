@@ -59,6 +59,9 @@ def _clean(x: float) -> tuple[float, bool]:
     return v, False
 
 
+_NAMES = ("delta_l", "tau_l", "delta_f", "tau_f", "delta_p", "tau_p")
+
+
 def fuse(
     delta_l: float,
     tau_l: float,
@@ -74,28 +77,45 @@ def fuse(
     records every (cleaned) term, the weights, the pre-clip values ``steer_raw`` / ``accel_raw`` and the
     clip flags ``clipped_steer`` / ``clipped_accel`` (1.0 / 0.0).
     """
-    names = ("delta_l", "tau_l", "delta_f", "tau_f", "delta_p", "tau_p")
-    values: dict[str, float] = {}
-    invalid = False
-    for name, raw in zip(names, (delta_l, tau_l, delta_f, tau_f, delta_p, tau_p), strict=True):
-        v, bad = _clean(raw)
-        values[name] = v
-        invalid |= bad
+    if not (
+        type(delta_l) is float
+        and type(tau_l) is float
+        and type(delta_f) is float
+        and type(tau_f) is float
+        and type(delta_p) is float
+        and type(tau_p) is float
+        and math.isfinite(delta_l + tau_l + delta_f + tau_f + delta_p + tau_p)
+    ):
+        # not six finite Python floats (a non-finite sum of finite terms also lands here: same result)
+        values: dict[str, float] = {}
+        invalid = False
+        for name, raw in zip(_NAMES, (delta_l, tau_l, delta_f, tau_f, delta_p, tau_p), strict=True):
+            v, bad = _clean(raw)
+            values[name] = v
+            invalid |= bad
+        delta_l, tau_l, delta_f, tau_f, delta_p, tau_p = values.values()
+    else:  # the per-step case: nothing to clean
+        invalid = False
     a, b, lam = weights.alpha, weights.beta, weights.lam
-    steer_raw = a * values["delta_l"] + b * values["delta_f"] + lam * values["delta_p"]
-    accel_raw = a * values["tau_l"] + b * values["tau_f"] + lam * values["tau_p"]
+    steer_raw = a * delta_l + b * delta_f + lam * delta_p
+    accel_raw = a * tau_l + b * tau_f + lam * tau_p
     # steer_raw / accel_raw can only be +-inf (overflow of huge finite terms), never NaN; clip handles both.
     steer = min(1.0, max(-1.0, steer_raw)) if not math.isnan(steer_raw) else 0.0
     accel = min(1.0, max(-1.0, accel_raw)) if not math.isnan(accel_raw) else 0.0
-    components = dict(values)
-    components.update(
-        alpha=a,
-        beta=b,
-        lam=lam,
-        steer_raw=steer_raw,
-        accel_raw=accel_raw,
-        clipped_steer=1.0 if steer != steer_raw else 0.0,
-        clipped_accel=1.0 if accel != accel_raw else 0.0,
-        invalid_input=1.0 if invalid else 0.0,
-    )
+    components = {
+        "delta_l": delta_l,
+        "tau_l": tau_l,
+        "delta_f": delta_f,
+        "tau_f": tau_f,
+        "delta_p": delta_p,
+        "tau_p": tau_p,
+        "alpha": a,
+        "beta": b,
+        "lam": lam,
+        "steer_raw": steer_raw,
+        "accel_raw": accel_raw,
+        "clipped_steer": 1.0 if steer != steer_raw else 0.0,
+        "clipped_accel": 1.0 if accel != accel_raw else 0.0,
+        "invalid_input": 1.0 if invalid else 0.0,
+    }
     return Command(steer=steer, accel=accel, components=components)

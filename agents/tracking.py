@@ -136,23 +136,34 @@ class PathTrackingController:
 
     def act(self, sensors: TorcsSensors) -> Command:
         p = self.params
-        delta_p = path_tracking_steer(sensors.angle, sensors.track_pos, p)
+        angle, track_pos = float(sensors.angle), float(sensors.track_pos)
+        # path_tracking_steer, inlined (per-step hot path): non-finite inputs count as 0, clipped to [-1, 1]
+        d_psi = angle if math.isfinite(angle) else 0.0
+        e = -(track_pos if math.isfinite(track_pos) else 0.0)
+        delta_p = min(1.0, max(-1.0, p.eta1 * d_psi + p.eta2 * e))
         steer_for_target = self._applied_steer if self._applied_steer is not None else delta_p
         base = self._applied_accel if self._applied_accel is not None else self._tau
         self._applied_accel = None
         self._applied_steer = None
 
-        invalid = not (math.isfinite(float(sensors.angle)) and math.isfinite(float(sensors.track_pos))
-                       and math.isfinite(float(sensors.speed_x))
-                       and np.isfinite(np.asarray(sensors.wheel_spin_vel, dtype=float)).all())
-        speed = _finite_or_zero(float(sensors.speed_x))  # [km/h]
-        v_target = target_speed(steer_for_target, p)
+        speed_x = float(sensors.speed_x)
+        w = sensors.wheel_spin_vel
+        if type(w) is np.ndarray and w.dtype == np.float64 and w.shape == (4,):
+            # the usual case, without numpy calls: finite check and traction_slip on four Python floats
+            w0, w1, w2, w3 = w.tolist()
+            wheels_ok = math.isfinite(w0) and math.isfinite(w1) and math.isfinite(w2) and math.isfinite(w3)
+            slip = (w2 + w3) - (w0 + w1) if wheels_ok else 0.0
+        else:
+            wheels_ok = bool(np.isfinite(np.asarray(w, dtype=float)).all())
+            slip = traction_slip(w)
+        invalid = not (math.isfinite(angle) and math.isfinite(track_pos) and math.isfinite(speed_x) and wheels_ok)
+        speed = speed_x if math.isfinite(speed_x) else 0.0  # [km/h]
+        v_target = max(p.min_target_kmh, p.target_speed_kmh - abs(steer_for_target) * p.steer_slowdown_kmh)
         tau = base + (p.throttle_step if speed < v_target else -p.throttle_step)
         boost = 0.0
         if speed < p.low_speed_kmh:
             boost = 1.0 / (max(speed, 0.0) + 0.1)
             tau += boost
-        slip = traction_slip(sensors.wheel_spin_vel)
         cut = abs(slip) > p.traction_spin_threshold
         if cut:
             tau -= p.traction_cut

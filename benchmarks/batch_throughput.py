@@ -22,12 +22,14 @@ import pandas as pd
 from cosim.batch import make_jobs, run_batch
 
 
-def measure(workers: int, runs: int, duration: float, controller: str, scenario: str, root: Path) -> dict:
+def measure(workers: int, runs: int, duration: float, controller: str, scenario: str, root: Path,
+            ok_status: tuple[str, ...] = ("ok",)) -> dict:
+    """One batch of ``runs`` seeds; ``ok_status``: run statuses accepted (e.g. ``("ok", "lost")``)."""
     jobs = make_jobs([scenario], [controller], range(runs), duration_s=duration)
     t0 = time.perf_counter()
     summary = run_batch(jobs, root / f"w{workers}", workers=workers, progress=False, timeout_s=None)
     wall = time.perf_counter() - t0
-    assert (summary["status"] == "ok").all(), summary[["seed", "status", "error"]]
+    assert summary["status"].isin(ok_status).all(), summary[["seed", "status", "error"]]
     t = summary.attrs["timings"]
     n = len(t)
     per_run = {
@@ -40,7 +42,8 @@ def measure(workers: int, runs: int, duration: float, controller: str, scenario:
     }
     overhead = sum(per_run.values())
     return {
-        "workers": workers, "runs": n, "wall_s": wall, "runs_per_min": 60 * n / wall,
+        "workers": workers, "runs": n, "lost_runs": int((summary["status"] == "lost").sum()),
+        "steps_total": int(summary["steps"].sum()), "wall_s": wall, "runs_per_min": 60 * n / wall,
         "stepping_s_per_run": t["stepping_s"].mean(), **per_run, "overhead_s_per_run": overhead,
         "overhead_share": overhead / (overhead + t["stepping_s"].mean()),
         # how busy the pool kept its workers: worker job time / (workers x wall); 1 = no idle worker time

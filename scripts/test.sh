@@ -1,16 +1,9 @@
 #!/usr/bin/env bash
-# The README's test command: set up .venv, lint, type-check, run the default test tiers.
+# The README's test command: set up .venv (with Ray, for the backend comparison), lint, type-check, and run
+# the default test tiers (everything but -m slow). Extra arguments go to pytest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh test,ray   # Ray too: the batch tests compare the Ray backend with the local one
+bash scripts/setup.sh test,ray
 .venv/bin/ruff check cosim agents analysis tests benchmarks
 .venv/bin/mypy
-set +e
-.venv/bin/python -m pytest "$@"
-rc=$?
-set -e
-if [ "$rc" -eq 5 ]; then
-  echo "pytest collected no tests: failing" >&2
-  exit 1
-fi
-exit "$rc"
+bash scripts/pytest.sh "$@"

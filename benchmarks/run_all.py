@@ -1,0 +1,832 @@
+"""The whole benchmark suite in one command: co-simulation speed, controller latency, learner speed, batches, profile.
+
+    .venv/bin/python -m benchmarks.run_all [--quick] [--csv benchmarks/results.csv]
+
+Full run: under 10 minutes on a 2-core machine; ``--quick``: about 2 minutes (fewer steps and repeats).
+Every speed figure is a ratio against a baseline measured in the same run, the repeats of the figure and its
+baseline interleaved and the median taken (shared machines are noisy: only ratios within one run count; the
+load average at the start and end is reported with the machine). Sections:
+
+1. ``cosim``: co-simulation steps/s with the ``fusion`` controller and 0, 10, 30, 60 background vehicles
+   against bare libsumo stepping of the same traffic (goal at 30 vehicles: >= 0.5), and the same loop over
+   TraCI (:mod:`benchmarks.cosim_speed`).
+2. ``latency``: ``FusionController.act`` per call on sensor snapshots recorded in a 30-vehicle run, median and
+   99th percentile (goal: median < 100 us, on one core), with the DDPG term (observation + actor forward),
+   the APF, path tracking and ``fuse`` apart.
+3. ``ddpg``: ``DDPG().update()`` per second at the paper's sizes (batch 64, 400-300) against a plain torch
+   loop of the same networks and losses, and against the arithmetic floor (matmul FLOPs of one update /
+   torch.mm FLOP/s measured here).
+4. ``batch``: batch wall time with 1 and 2 workers (:mod:`benchmarks.batch_throughput`), and how a batch's
+   cost grows with its number of runs and with the background traffic.
+5. ``profile``: where one co-simulation step's time goes (fusion, 30 vehicles): the World's and the runner's
+   loop replicated here with a timer around each part (checked to give the very same trace as the World).
+
+The CSV has one row per figure: section, item, value, unit, baseline (name), baseline_value, ratio, goal, met.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import gc
+import io
+import math
+import os
+import platform
+import statistics
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, cast
+
+import numpy as np
+import pandas as pd
+
+# --------------------------------------------------------------------------------------------- settings
+
+
+@dataclass(frozen=True)
+class Settings:
+    vehicles: tuple[int, ...] = (0, 10, 30, 60)
+    cosim_steps: int = 2000  # steps per co-simulation speed run (bare, libsumo and TraCI alike)
+    cosim_repeats: int = 4
+    latency_steps: int = 3000  # recorded sensor snapshots
+    latency_repeats: int = 7
+    ddpg_updates: int = 200  # updates per timed block
+    ddpg_repeats: int = 5
+    batch_runs: tuple[int, ...] = (2, 4, 8)
+    batch_vehicles: tuple[int, ...] = (0, 30, 60)
+    batch_duration_s: float = 60.0
+    batch_repeats: int = 4
+    profile_steps: int = 3000
+    profile_repeats: int = 3
+
+
+FULL = Settings()
+QUICK = Settings(cosim_steps=600, cosim_repeats=2, latency_steps=1500, latency_repeats=3, ddpg_updates=100,
+                 ddpg_repeats=3, batch_runs=(2, 4), batch_duration_s=30.0, batch_repeats=2,
+                 profile_steps=1500, profile_repeats=2)
+CONTROLLER = "fusion"
+PROFILE_VEHICLES = 30
+
+
+class Results:
+    """Collects the figures (one CSV row each) and prints each section's table."""
+
+    def __init__(self) -> None:
+        self.rows: list[dict[str, object]] = []
+
+    def add(self, section: str, item: str, value: object, unit: str = "", baseline: str = "",
+            baseline_value: float | None = None, ratio: float | None = None, goal: str = "",
+            met: bool | None = None, note: str = "", headline: bool = False) -> None:
+        self.rows.append({"section": section, "item": item, "value": value, "unit": unit, "baseline": baseline,
+                          "baseline_value": baseline_value, "ratio": ratio, "goal": goal,
+                          "met": "" if met is None else ("yes" if met else "NO"), "note": note,
+                          "headline": headline or bool(goal)})
+
+    def frame(self, section: str | None = None) -> pd.DataFrame:
+        df = pd.DataFrame(self.rows)
+        return df if section is None else df[df["section"] == section]
+
+
+def _fmt(v: object) -> str:
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return ""
+    if isinstance(v, float):
+        a = abs(v)
+        if a == 0:
+            return "0"
+        if a >= 1000:
+            return f"{v:,.0f}"
+        if a >= 100:
+            return f"{v:.0f}"
+        if a >= 10:
+            return f"{v:.1f}"
+        if a >= 0.01:
+            return f"{v:.3f}"
+        return f"{v:.2e}"
+    return str(v)
+
+
+def print_table(df: pd.DataFrame, title: str) -> None:
+    cols = ["item", "value", "unit", "baseline", "baseline_value", "ratio", "goal", "met", "note"]
+    cols = [c for c in cols if c in df and df[c].map(lambda v: _fmt(v) != "").any()]
+    cells = [[_fmt(v) for v in row] for row in df[cols].itertuples(index=False)]
+    widths = [max(len(c), *(len(r[i]) for r in cells)) if cells else len(c) for i, c in enumerate(cols)]
+    print(f"\n== {title}")
+    print("  ".join(c.ljust(w) for c, w in zip(cols, widths, strict=True)).rstrip())
+    for r in cells:
+        print("  ".join((v.ljust(w) if cols[i] in ("item", "baseline", "goal", "note") else v.rjust(w))
+                        for i, (v, w) in enumerate(zip(r, widths, strict=True))).rstrip())
+    sys.stdout.flush()
+
+
+def median(xs: list[float]) -> float:
+    return float(statistics.median(xs))
+
+
+# --------------------------------------------------------------------------------------------- machine
+def cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.lower().startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def describe_machine(res: Results) -> None:
+    import libsumo
+    import torch
+
+    la = os.getloadavg()
+    res.add("machine", "cpu_model", cpu_model())
+    res.add("machine", "cores (os.cpu_count)", float(os.cpu_count() or 0))
+    res.add("machine", "cores usable (affinity)", float(len(os.sched_getaffinity(0))))
+    res.add("machine", "load average at start (1/5/15 min)", " / ".join(f"{x:.2f}" for x in la))
+    res.add("machine", "python", platform.python_version())
+    sumo = libsumo.getVersion()
+    res.add("machine", "sumo (libsumo)", sumo[1] if isinstance(sumo, tuple) else str(sumo))
+    res.add("machine", "torch", f"{torch.__version__} (intra-op threads {torch.get_num_threads()})")
+    res.add("machine", "numpy", np.__version__)
+    res.add("machine", "platform", platform.platform())
+
+
+# --------------------------------------------------------------------------------------------- 1. co-sim
+def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
+    from benchmarks.cosim_speed import bare_steps_per_s, bench_scenario, cosim_steps_per_s
+
+    steps = cfg.cosim_steps
+    runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": []} for n in cfg.vehicles}
+    scns = {n: bench_scenario(n, steps) for n in cfg.vehicles}
+    for _ in range(cfg.cosim_repeats):  # interleaved: a load change hits the figure and its baseline alike
+        for n in cfg.vehicles:
+            r = runs[n]
+            r["bare"].append(bare_steps_per_s(scns[n], steps))
+            r["cosim"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
+            with contextlib.redirect_stdout(io.StringIO()):  # TraCI's "Retrying in 1 seconds" while connecting
+                r["traci"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER, backend="traci"))
+    out = {}
+    for n in cfg.vehicles:
+        b, c, t = (median(runs[n][k]) for k in ("bare", "cosim", "traci"))
+        out[n] = {"bare": b, "cosim": c, "traci": t}
+        goal = n == PROFILE_VEHICLES
+        res.add("cosim", f"{n} veh: co-sim (fusion, libsumo)", c, "steps/s", "bare libsumo, same traffic", b,
+                c / b, ">= 0.5" if goal else "", (c / b >= 0.5) if goal else None, headline=True)
+        res.add("cosim", f"{n} veh: co-sim over TraCI (the same loop)", t, "steps/s", "co-sim over libsumo", c,
+                t / c, note=f"libsumo is {c / t:.1f}x faster", headline=n == PROFILE_VEHICLES)
+    res.add("cosim", "steps per run / repeats (median)", f"{steps} / {cfg.cosim_repeats}")
+    return out
+
+
+# --------------------------------------------------------------------------------------------- 2. latency
+def record_sensors(steps: int, vehicles: int) -> list:
+    """TORCS sensor snapshots of a real fusion run with ``vehicles`` background cars."""
+    from agents.registry import make_controller
+    from benchmarks.cosim_speed import bench_scenario
+    from cosim.runner import controller_context
+    from cosim.world import World
+
+    scn = bench_scenario(vehicles, steps)
+    ctrl = make_controller(CONTROLLER, controller_context(scn))
+    world = World(scn, seed=0)
+    out = []
+    try:
+        snap = world.reset()
+        ctrl.reset(0)
+        for _ in range(steps):
+            out.append(snap.sensors)
+            cmd = ctrl.act(snap.sensors)
+            snap = world.step(cmd.steer, cmd.accel)
+    finally:
+        world.close()
+    return out
+
+
+def _per_call_ns(fn, args: list) -> np.ndarray:
+    pc = time.perf_counter_ns
+    out = np.empty(len(args), dtype=np.int64)
+    for i, a in enumerate(args):
+        t0 = pc()
+        fn(a)
+        out[i] = pc() - t0
+    return out
+
+
+def section_latency(res: Results, cfg: Settings, step_us_30: float | None) -> float:
+    from agents.apf import apf_paper
+    from agents.controllers import tracking_for
+    from agents.fusion import fuse
+    from agents.registry import make_controller
+    from benchmarks.cosim_speed import bench_scenario
+    from cosim.runner import controller_context
+
+    sensors = record_sensors(cfg.latency_steps, PROFILE_VEHICLES)
+    ctx = controller_context(bench_scenario(PROFILE_VEHICLES, cfg.latency_steps))
+    fusion: Any = make_controller(CONTROLLER, ctx)  # a FusionController
+    policy = fusion.policy  # DDPGController: obs_fn + ActorInference
+    actor = policy.policy
+    tracking = tracking_for(ctx)
+    obs = [np.nan_to_num(np.asarray(policy.obs_fn(s), dtype=np.float32), nan=0.0, posinf=0.0, neginf=0.0)
+           for s in sensors]
+    fusion.reset(0)
+    terms = []
+    for s in sensors:  # the six terms fuse() gets in the fused run
+        c = fusion.act(s).components
+        terms.append((c["delta_l"], c["tau_l"], c["delta_f"], c["tau_f"], c["delta_p"], c["tau_p"]))
+
+    def run_fusion(xs):
+        fusion.reset(0)
+        return _per_call_ns(fusion.act, xs)
+
+    def run_tracking(xs):
+        tracking.reset(0)
+        return _per_call_ns(tracking.act, xs)
+
+    w = fusion.weights
+    parts = {
+        "FusionController.act (total)": (run_fusion, sensors),
+        "  DDPG term: DDPGController.act": (lambda xs: _per_call_ns(policy.act, xs), sensors),
+        "    observation vector (obs_fn)": (lambda xs: _per_call_ns(policy.obs_fn, xs), sensors),
+        "    actor forward (ActorInference)": (lambda xs: _per_call_ns(actor, xs), obs),
+        "  APF (apf_paper, 36 sectors)": (lambda xs: _per_call_ns(lambda s: apf_paper(s.opponents), xs), sensors),
+        "  path tracking (PathTrackingController.act)": (run_tracking, sensors),
+        "  fuse()": (lambda xs: _per_call_ns(lambda t: fuse(t[0], t[1], t[2], t[3], t[4], t[5], w), xs), terms),
+        "timer + call overhead (empty lambda)": (lambda xs: _per_call_ns(lambda _s: None, xs), sensors),
+    }
+    # one core: pin this process to one CPU for the timing (restored afterwards)
+    old_aff = os.sched_getaffinity(0)
+    cpu = max(old_aff)
+    os.sched_setaffinity(0, {cpu})
+    med: dict[str, list[float]] = {k: [] for k in parts}
+    p99: dict[str, list[float]] = {k: [] for k in parts}
+    try:
+        for fn, xs in parts.values():  # warm-up
+            fn(xs[:200])
+        for _ in range(cfg.latency_repeats):
+            for name, (fn, xs) in parts.items():
+                ns = fn(xs)
+                med[name].append(float(np.median(ns)) / 1e3)
+                p99[name].append(float(np.percentile(ns, 99)) / 1e3)
+    finally:
+        os.sched_setaffinity(0, old_aff)
+    total = median(med["FusionController.act (total)"])
+    for name in parts:
+        m, q = median(med[name]), median(p99[name])
+        if name.startswith("FusionController"):
+            res.add("latency", f"{name}: median", m, "us", "goal 100 us", 100.0, m / 100.0, "< 100 us", m < 100.0)
+            res.add("latency", f"{name}: p99", q, "us", "median", m, q / m, headline=True)
+            if step_us_30:
+                res.add("latency", f"{name}: share of a co-sim step ({PROFILE_VEHICLES} veh)", m, "us",
+                        "co-sim step (section 1)", step_us_30, m / step_us_30)
+        else:
+            res.add("latency", f"{name}: median", m, "us", "FusionController.act", total, m / total,
+                    headline="overhead" not in name and "obs_fn" not in name)
+            res.add("latency", f"{name}: p99", q, "us")
+    glue = total - sum(median(med[k]) for k in ("  DDPG term: DDPGController.act", "  APF (apf_paper, 36 sectors)",
+                                                "  path tracking (PathTrackingController.act)", "  fuse()"))
+    res.add("latency", "  glue + colder caches (total - the four terms timed alone)", glue, "us",
+            "FusionController.act", total, glue / total,
+            note="dict copies, Command, observe_applied; each term alone runs with warm caches")
+    return total
+    res.add("latency", "snapshots / repeats / pinned CPU", f"{len(sensors)} / {cfg.latency_repeats} / cpu {cpu}")
+
+
+# --------------------------------------------------------------------------------------------- 3. DDPG
+def update_flops(obs: int, act: int, h: tuple[int, int], batch: int, freeze_critic: bool = True) -> float:
+    """Matmul FLOPs (2 per multiply-add) of one DDPG update; biases and elementwise work (~1 %) left out.
+
+    Linear(i, o) on a batch B: forward 2*B*i*o; backward 2*B*i*o for the input gradient plus as much for the
+    weight gradient. Target: mu'(s') and Q'(s', .) forward. Critic step: Q forward, backward with weight
+    gradients everywhere and input gradients down to layer 2 (the observation needs none). Actor step: mu and
+    Q forward, Q backward for input gradients only (critic frozen; with ``freeze_critic=False`` as in a plain
+    loop, its weight gradients too), mu backward like the critic's.
+    """
+    def f(i: int, o: int) -> float:
+        return 2.0 * batch * i * o
+
+    a1, a2, a3 = f(obs, h[0]), f(h[0], h[1]), f(h[1], act)
+    c1, c2, c3 = f(obs, h[0]), f(h[0] + act, h[1]), f(h[1], 1)
+    fa, fc = a1 + a2 + a3, c1 + c2 + c3
+    target = fa + fc
+    critic = fc + 2 * (c3 + c2) + c1
+    actor = fa + fc + (c3 + c2) + 2 * (a3 + a2) + a1
+    if not freeze_critic:
+        actor += c1 + c2 + c3
+    return target + critic + actor
+
+
+class PlainLoop:
+    """The same networks, losses and optimiser (Adam, torch defaults) as DDPG.update, written plainly."""
+
+    def __init__(self, cfg: Any, data: dict[str, np.ndarray]) -> None:
+        import torch
+
+        from agents.ddpg import Actor, Critic
+
+        torch.manual_seed(cfg.seed)
+        h = cfg.hidden
+        self.actor, self.critic = Actor(cfg.obs_dim, cfg.action_dim, h), Critic(cfg.obs_dim, cfg.action_dim, h)
+        self.actor_t, self.critic_t = Actor(cfg.obs_dim, cfg.action_dim, h), Critic(cfg.obs_dim, cfg.action_dim, h)
+        self.actor_t.load_state_dict(self.actor.state_dict())
+        self.critic_t.load_state_dict(self.critic.state_dict())
+        self.aopt = torch.optim.Adam(self.actor.parameters(), lr=cfg.actor_lr)
+        self.copt = torch.optim.Adam(self.critic.parameters(), lr=cfg.critic_lr, weight_decay=cfg.critic_weight_decay)
+        self.cfg = cfg
+        self.t = {k: torch.from_numpy(v) for k, v in data.items()}
+        self.gen = torch.Generator().manual_seed(1)
+
+    def update(self) -> None:
+        import torch
+
+        cfg, t = self.cfg, self.t
+        idx = torch.randint(0, t["obs"].shape[0], (cfg.batch_size,), generator=self.gen)
+        o, a, r, o2, d = t["obs"][idx], t["action"][idx], t["reward"][idx], t["next_obs"][idx], t["done"][idx]
+        with torch.no_grad():
+            y = r + cfg.gamma * (1.0 - d) * self.critic_t(o2, self.actor_t(o2))
+        c_loss = ((self.critic(o, a) - y) ** 2).mean()
+        self.copt.zero_grad()
+        c_loss.backward()
+        self.copt.step()
+        a_loss = -self.critic(o, self.actor(o)).mean()
+        self.aopt.zero_grad()
+        a_loss.backward()
+        self.aopt.step()
+        with torch.no_grad():
+            for tgt, src in ((self.critic_t, self.critic), (self.actor_t, self.actor)):
+                for tp, sp in zip(tgt.parameters(), src.parameters(), strict=True):
+                    tp.mul_(1.0 - cfg.tau).add_(sp, alpha=cfg.tau)
+
+
+def section_ddpg(res: Results, cfg: Settings) -> None:
+    import torch
+
+    from agents.ddpg import DDPG, DDPGConfig
+
+    threads_before = torch.get_num_threads()
+    torch.set_num_threads(1)  # training's setting (agents.train: num_threads = 1)
+    try:
+        dcfg = DDPGConfig()
+        learner = DDPG(dcfg)
+        rng = np.random.default_rng(0)
+        n = 5000
+        data: dict[str, np.ndarray] = {
+            "obs": rng.standard_normal((n, dcfg.obs_dim)).astype(np.float32),
+            "action": rng.uniform(-1, 1, (n, dcfg.action_dim)).astype(np.float32),
+            "reward": rng.standard_normal(n).astype(np.float32),
+            "next_obs": rng.standard_normal((n, dcfg.obs_dim)).astype(np.float32),
+            "done": (rng.random(n) < 0.01).astype(np.float32),
+        }
+        for i in range(n):
+            learner.observe(data["obs"][i], data["action"][i], float(data["reward"][i]), data["next_obs"][i],
+                            bool(data["done"][i]))
+        plain = PlainLoop(dcfg, data)
+
+        # matmul FLOP/s of this CPU (1 thread): the update's dominant shape and a large square one
+        def mm_rate(m: int, k: int, nn: int, calls: int) -> float:
+            a, b = torch.randn(m, k), torch.randn(k, nn)
+            c = torch.empty(m, nn)
+            torch.mm(a, b, out=c)
+            t0 = time.perf_counter()
+            for _ in range(calls):
+                torch.mm(a, b, out=c)
+            return 2.0 * m * k * nn * calls / (time.perf_counter() - t0)
+
+        def block(fn, k: int) -> float:
+            t0 = time.perf_counter()
+            for _ in range(k):
+                fn()
+            return k / (time.perf_counter() - t0)
+
+        k = cfg.ddpg_updates
+        block(learner.update, 20)
+        block(plain.update, 20)
+        ups_l, ups_p, mm_small, mm_big = [], [], [], []
+        for _ in range(cfg.ddpg_repeats):
+            ups_l.append(block(learner.update, k))
+            ups_p.append(block(plain.update, k))
+            mm_small.append(mm_rate(dcfg.batch_size, dcfg.hidden[0], dcfg.hidden[1], 300))
+            mm_big.append(mm_rate(1024, 1024, 1024, 4))
+    finally:
+        torch.set_num_threads(threads_before)
+    ul, up, rs, rb = median(ups_l), median(ups_p), median(mm_small), median(mm_big)
+    flops = update_flops(dcfg.obs_dim, dcfg.action_dim, dcfg.hidden, dcfg.batch_size)
+    flops_plain = update_flops(dcfg.obs_dim, dcfg.action_dim, dcfg.hidden, dcfg.batch_size, freeze_critic=False)
+    floor_small, floor_big = rs / flops, rb / flops  # updates/s if only the matmuls cost time
+    res.add("ddpg", "DDPG().update() (batch 64, 400-300, 1 thread)", ul, "updates/s", "plain torch loop", up,
+            ul / up, ">= 1 (no slower)", ul / up >= 1.0, note="plain: Adam defaults, critic not frozen")
+    res.add("ddpg", "matmul FLOPs of one update (learner / plain loop)", f"{flops / 1e6:.1f} / {flops_plain / 1e6:.1f}",
+            "MFLOP")
+    res.add("ddpg", "torch.mm 64x400 @ 400x300 (1 thread)", rs / 1e9, "GFLOP/s", "torch.mm 1024^3", rb / 1e9, rs / rb)
+    res.add("ddpg", "arithmetic floor (update FLOPs / torch.mm 64x400x300 rate)", floor_small, "updates/s",
+            "learner", ul, ul / floor_small, note="ratio = share of the floor the learner reaches", headline=True)
+    res.add("ddpg", "arithmetic floor (update FLOPs / torch.mm 1024^3 rate)", floor_big, "updates/s", "learner", ul,
+            ul / floor_big, note="ratio = share of the floor the learner reaches")
+    res.add("ddpg", "learner achieved FLOP/s", ul * flops / 1e9, "GFLOP/s", "torch.mm 1024^3", rb / 1e9,
+            ul * flops / rb)
+    res.add("ddpg", "updates per block / repeats", f"{k} / {cfg.ddpg_repeats}")
+
+
+# --------------------------------------------------------------------------------------------- 4. batch
+def section_batch(res: Results, cfg: Settings) -> None:
+    from benchmarks.batch_throughput import measure
+    from cosim.batch import make_jobs
+    from cosim.scenario import SCENARIO_DIR
+
+    base = (SCENARIO_DIR / "oval_traffic30.toml").read_text()
+    assert "count = 30" in base
+    most = max(cfg.batch_runs)
+    mid = sorted(cfg.batch_runs)[len(cfg.batch_runs) // 2] if len(cfg.batch_runs) > 2 else most
+    with tempfile.TemporaryDirectory(prefix="cosim-bench-all-") as tmpd:
+        tmp = Path(tmpd)
+        scn = {}
+        for v in sorted(set(cfg.batch_vehicles) | {PROFILE_VEHICLES}):
+            p = tmp / f"bench_oval_v{v}.toml"
+            p.write_text(base.replace("count = 30", f"count = {v}"))
+            scn[v] = str(p)
+            make_jobs([scn[v]], [CONTROLLER], [0])  # build the net before timing anything
+        # (workers, runs, vehicles) of every batch, run interleaved over the repeats
+        configs = [(1, most, PROFILE_VEHICLES), (2, most, PROFILE_VEHICLES)]
+        configs += [(2, r, PROFILE_VEHICLES) for r in cfg.batch_runs]
+        configs += [(2, mid, v) for v in cfg.batch_vehicles]
+        configs = list(dict.fromkeys(configs))
+        walls: dict[tuple[int, int, int], list[float]] = {c: [] for c in configs}
+        info: dict[tuple[int, int, int], list[dict]] = {c: [] for c in configs}
+        k = 0
+        for _ in range(cfg.batch_repeats):
+            for c in configs:
+                w, r, v = c
+                # a run whose ego leaves the road ends early ("lost"): accepted, counted in the table
+                m = measure(w, r, cfg.batch_duration_s, CONTROLLER, scn[v], tmp / f"b{k}", ok_status=("ok", "lost"))
+                k += 1
+                walls[c].append(m["wall_s"])
+                info[c].append(m)
+    wl = {c: median(x) for c, x in walls.items()}
+    one, two = wl[(1, most, PROFILE_VEHICLES)], wl[(2, most, PROFILE_VEHICLES)]
+    dur = f"{cfg.batch_duration_s:g} s runs, {CONTROLLER}"
+    res.add("batch", f"1 worker: {most} runs x {PROFILE_VEHICLES} veh ({dur})", one, "s wall")
+    res.add("batch", f"2 workers: {most} runs x {PROFILE_VEHICLES} veh", two, "s wall", "1 worker", one,
+            one / two, ">= 1.8 (speed-up)", one / two >= 1.8, note="ratio = speed-up of 2 workers")
+    for c in ((1, most, PROFILE_VEHICLES), (2, most, PROFILE_VEHICLES)):
+        ms = info[c]
+        res.add("batch", f"  {c[0]} worker(s): process start per run", median([m["process_start_s"] for m in ms]),
+                "s", "stepping per run", median([m["stepping_s_per_run"] for m in ms]),
+                median([m["process_start_s"] / m["stepping_s_per_run"] for m in ms]))
+        res.add("batch", f"  {c[0]} worker(s): busy share of the workers", median([m["worker_busy_share"] for m in ms]),
+                "", "", None, None)
+    r0 = min(cfg.batch_runs)
+    base_wall = wl[(2, r0, PROFILE_VEHICLES)]
+    for r in cfg.batch_runs:
+        wr = wl[(2, r, PROFILE_VEHICLES)]
+        res.add("batch", f"2 workers: {r} runs x {PROFILE_VEHICLES} veh", wr, "s wall", f"{r0} runs", base_wall,
+                wr / base_wall, note=f"{r / r0:g}x the runs", headline=r != r0)
+    if len(cfg.batch_runs) > 1:
+        r1 = max(cfg.batch_runs)
+        marginal = (wl[(2, r1, PROFILE_VEHICLES)] - base_wall) / (r1 - r0)
+        fixed = base_wall - r0 * marginal
+        res.add("batch", "  marginal cost of one more run (2 workers)", marginal, "s", f"{r0}-run batch / {r0}",
+                base_wall / r0, marginal / (base_wall / r0))
+        res.add("batch", "  fixed cost of a batch (extrapolated to 0 runs)", fixed, "s", f"{r0}-run batch", base_wall,
+                fixed / base_wall, headline=True)
+    v0 = min(cfg.batch_vehicles)
+    base_v = wl[(2, mid, v0)]
+    for v in cfg.batch_vehicles:
+        wv = wl[(2, mid, v)]
+        lost = max(m["lost_runs"] for m in info[(2, mid, v)])
+        steps_v = median([m["steps_total"] for m in info[(2, mid, v)]])
+        res.add("batch", f"2 workers: {mid} runs x {v} veh", wv, "s wall", f"{v0} veh", base_v, wv / base_v,
+                headline=v != v0, note=f"{steps_v:.0f} steps simulated" + (f", {lost} run(s) lost" if lost else ""))
+        steps = median([m["sim_steps_per_s_per_worker"] for m in info[(2, mid, v)]])
+        res.add("batch", f"  {v} veh: sim steps/s per worker", steps, "steps/s")
+    res.add("batch", "repeats (median)", str(cfg.batch_repeats))
+
+
+# --------------------------------------------------------------------------------------------- 5. profile
+PROFILE_PARTS = (
+    # (key, label, category)
+    ("controller", "controller (FusionController.act)", "controller"),
+    ("dynamics", "ego dynamics (sanitise + single-track step)", "ego dynamics"),
+    ("move", "moveToXY + setPreviousSpeed", "SUMO"),
+    ("sumo_step", "SUMO step (simulationStep)", "SUMO"),
+    ("events", "scripted events check", "Python overhead"),
+    ("neighbours", "neighbour read (context subscription)", "SUMO"),
+    ("project", "track projection (project + delta_s)", "sensors"),
+    ("rays", "range finders (19 rays)", "sensors"),
+    ("contacts", "collision checks (check_contacts)", "collisions"),
+    ("sectors", "opponent sectors (36)", "sensors"),
+    ("sensors", "sensor assembly (TorcsSensors + nearby list)", "Python overhead"),
+    ("monitor", "event monitor (monitor.update, SUMO collision list)", "collisions"),
+    ("snapshot", "Snapshot build", "Python overhead"),
+    ("row", "runner row building (_row)", "Python overhead"),
+    ("runner", "runner end checks (backwards / lost)", "Python overhead"),
+    ("frame", "trace DataFrame (amortised per step)", "Python overhead"),
+)
+
+
+def profiled_run(steps: int, seed: int = 0, record: list | None = None) -> tuple[dict[str, float], float, list]:
+    """The runner's loop (World.step + _observe + the runner's row) with a timer around each part.
+
+    Like the runner, the episode ends early when the ego is lost (off the road or backwards).
+
+    Same code as :class:`cosim.world.World` (ego driven by our dynamics, no GUI, no focus rays) and
+    :func:`cosim.runner.run_episode`, so it gives the same trace (checked by :func:`check_replica`).
+    Returns (seconds per part summed over the steps, wall seconds of the loop, the trace rows).
+    """
+    from agents.registry import make_controller
+    from benchmarks.cosim_speed import bench_scenario
+    from cosim import dynamics
+    from cosim.collisions import Box, check_contacts
+    from cosim.runner import BACKWARDS_S, LOST_TRACK_POS, _row, controller_context
+    from cosim.sensors import NEARBY_RANGE_M, SENSOR_RANGE_M, TorcsSensors, opponent_sectors
+    from cosim.world import MPS_TO_KMH, Snapshot, World, _sanitise
+
+    scn = bench_scenario(PROFILE_VEHICLES, steps)
+    ctrl = make_controller(CONTROLLER, controller_context(scn))
+    world = World(scn, seed=seed, range_finders=getattr(ctrl, "needs_range_finders", True))
+    assert not world.ego_by_sumo and not world.focus
+    acc = dict.fromkeys((k for k, _, _ in PROFILE_PARTS), 0.0)
+    pc = time.perf_counter
+    rows: list[dict[str, object]] = []
+    try:
+        snap = world.reset()
+        ctrl.reset(seed)
+        session, tr, params, dt, mon = world.session, world.track, world.params, world.dt, world.monitor
+        half_w = 0.5 * tr.width
+        backwards = 0.0
+        t_start = pc()
+        for _ in range(steps):
+            t0 = pc()
+            cmd = ctrl.act(snap.sensors)
+            t1 = pc()
+            # ---- World.step
+            steer, bad_s = _sanitise(cmd.steer)
+            accel, bad_a = _sanitise(cmd.accel)
+            assert world.state is not None
+            world.state = st = dynamics.step(params, world.state, steer, accel, dt)
+            t2 = pc()
+            session.move_ego(st.x, st.y, st.yaw, st.speed)
+            t3 = pc()
+            session.step()
+            t4 = pc()
+            fired = world._apply_events()
+            invalid = bad_s or bad_a
+            t5 = pc()
+            # ---- World._observe
+            nb = session.neighbours()
+            t6 = pc()
+            proj = tr.project(st.x, st.y, st.yaw, s_hint=world._s_prev)
+            world._progress += tr.delta_s(world._s_prev, proj.s)
+            world._s_prev = proj.s
+            track_pos = proj.e / half_w
+            t7 = pc()
+            if world.range_finders:
+                rays = tr.range_finders(st.x, st.y, st.yaw, world._angles, SENSOR_RANGE_M, s_hint=proj.s)
+            else:
+                rays = np.full(len(world._angles), np.nan)
+            t8 = pc()
+            c, s = math.cos(st.yaw), math.sin(st.yaw)
+            ego_box = Box(st.x, st.y, st.yaw, params.length, params.width)
+            contact = check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
+            t9 = pc()
+            opponents = opponent_sectors(st.x, st.y, st.yaw, nb.x, nb.y)
+            t10 = pc()
+            sensors = TorcsSensors(
+                angle=proj.heading_error, track_pos=track_pos, track=rays, opponents=opponents,
+                speed_x=st.vx * MPS_TO_KMH, speed_y=st.vy * MPS_TO_KMH, speed_z=0.0, rpm=st.rpm,
+                wheel_spin_vel=np.asarray(st.wheel_spin, dtype=float), gear=st.gear, focus=None,
+                dist_from_start=world._progress, valid=not invalid,
+                nearby=tuple(
+                    ((nb.x[i] - st.x) * c + (nb.y[i] - st.y) * s, (nb.y[i] - st.y) * c - (nb.x[i] - st.x) * s, g)
+                    for i, g in enumerate(contact.gaps)
+                    if g < NEARBY_RANGE_M
+                ),
+            )
+            t11 = pc()
+            sumo_partners = session.sumo_collisions() if contact.partners else []
+            t = session.time - world._t0
+            new_col, new_off = mon.update(t, contact, sumo_partners, track_pos)
+            t12 = pc()
+            world.snapshot = snap = Snapshot(
+                time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,
+                new_offroad=new_off, progress_m=world._progress, laps=world._progress / tr.length, steer=steer,
+                accel=accel, invalid_input=invalid, fired_events=fired,
+            )
+            t13 = pc()
+            # ---- runner
+            rows.append(_row(snap, cmd.components))
+            t14 = pc()
+            backwards = backwards + scn.step_length_s if math.cos(snap.sensors.angle) < 0 else 0.0
+            lost = abs(snap.sensors.track_pos) > LOST_TRACK_POS or backwards >= BACKWARDS_S
+            t15 = pc()
+            acc["controller"] += t1 - t0
+            acc["dynamics"] += t2 - t1
+            acc["move"] += t3 - t2
+            acc["sumo_step"] += t4 - t3
+            acc["events"] += t5 - t4
+            acc["neighbours"] += t6 - t5
+            acc["project"] += t7 - t6
+            acc["rays"] += t8 - t7
+            acc["contacts"] += t9 - t8
+            acc["sectors"] += t10 - t9
+            acc["sensors"] += t11 - t10
+            acc["monitor"] += t12 - t11
+            acc["snapshot"] += t13 - t12
+            acc["row"] += t14 - t13
+            acc["runner"] += t15 - t14
+            if record is not None:
+                record.append((st.x, st.y, st.yaw, st.speed))
+            if lost:
+                break
+        t0 = pc()
+        pd.DataFrame(rows)
+        acc["frame"] = pc() - t0
+        wall = pc() - t_start
+    finally:
+        world.close()
+    return acc, wall, rows
+
+
+def reference_rows(steps: int, seed: int = 0) -> list[dict[str, object]]:
+    """The trace of the unmodified World + runner row code, for the replica check."""
+    from agents.registry import make_controller
+    from benchmarks.cosim_speed import bench_scenario
+    from cosim.runner import _row, controller_context
+    from cosim.world import World
+
+    scn = bench_scenario(PROFILE_VEHICLES, steps)
+    ctrl = make_controller(CONTROLLER, controller_context(scn))
+    world = World(scn, seed=seed, range_finders=getattr(ctrl, "needs_range_finders", True))
+    rows = []
+    try:
+        snap = world.reset()
+        ctrl.reset(seed)
+        for _ in range(steps):
+            cmd = ctrl.act(snap.sensors)
+            snap = world.step(cmd.steer, cmd.accel)
+            rows.append(_row(snap, cmd.components))
+    finally:
+        world.close()
+    return rows
+
+
+def check_replica(steps: int = 300) -> bool:
+    ref = reference_rows(steps)
+    _, _, got = profiled_run(steps)
+    return pd.DataFrame(ref).equals(pd.DataFrame(got))
+
+
+def moved_ego_sumo_only(track_poses: list[tuple[float, float, float, float]], seed: int = 0) -> float:
+    """Seconds per step of SUMO alone with the ego placed along a recorded co-sim path (moveToXY + step)."""
+    from benchmarks.cosim_speed import bench_scenario
+    from cosim.session import SumoSession
+    from cosim.tracks import load_track
+    from cosim.world import World
+
+    scn = bench_scenario(PROFILE_VEHICLES, len(track_poses))
+    w = World(scn, seed=seed)  # for the ego's size and the same first step as the co-sim
+    session = SumoSession(scn, load_track(scn.track, scn.loop_edges), seed, w.params.length, w.params.width)
+    session.start()
+    try:
+        move, step = session.move_ego, session.step
+        x, y, yaw, v = track_poses[0]
+        move(x, y, yaw, v)
+        step()
+        t0 = time.perf_counter()
+        for x, y, yaw, v in track_poses:
+            move(x, y, yaw, v)
+            step()
+        return (time.perf_counter() - t0) / len(track_poses)
+    finally:
+        session.close()
+
+
+def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> None:
+    from benchmarks.cosim_speed import bare_steps_per_s, bench_scenario
+
+    ok = check_replica()
+    res.add("profile", "replicated loop gives the World's trace exactly (300 steps)", "yes" if ok else "NO")
+    # episodes of at most 1000 steps (seeds 0, 1, ...): the fusion sometimes loses the road in long runs
+    n_ep = max(1, math.ceil(cfg.profile_steps / 1000))
+    ep_steps = math.ceil(cfg.profile_steps / n_ep)
+    accs, walls, floors, bares = [], [], [], []  # per repeat: per-step figures
+    done = []
+    for _ in range(cfg.profile_repeats):  # interleaved with its two SUMO-only baselines
+        acc_r = dict.fromkeys((k for k, _, _ in PROFILE_PARTS), 0.0)
+        wall_r = floor_r = bare_r = 0.0
+        n_r = 0
+        for seed in range(n_ep):
+            poses: list = []
+            acc, wall, rows = profiled_run(ep_steps, seed=seed, record=poses)
+            n = len(rows)
+            for key in acc_r:
+                acc_r[key] += acc[key]
+            wall_r += wall
+            n_r += n
+            floor_r += moved_ego_sumo_only(poses, seed) * n
+            bare_r += n / bare_steps_per_s(bench_scenario(PROFILE_VEHICLES, ep_steps), n, seed)
+        accs.append({k: v / n_r for k, v in acc_r.items()})
+        walls.append(wall_r / n_r)
+        floors.append(floor_r / n_r)
+        bares.append(bare_r / n_r)
+        done.append(n_r)
+    total_us = median(walls) * 1e6
+    per = {k: median([a[k] for a in accs]) * 1e6 for k, _, _ in PROFILE_PARTS}
+    unattributed = total_us - sum(per.values())
+    cats: dict[str, float] = {}
+    for key, label, cat in PROFILE_PARTS:
+        res.add("profile", f"[{cat}] {label}", per[key], "us/step", "step total", total_us, per[key] / total_us)
+        cats[cat] = cats.get(cat, 0.0) + per[key]
+    res.add("profile", "[Python overhead] loop glue, timers (unattributed)", unattributed, "us/step", "step total",
+            total_us, unattributed / total_us)
+    cats["Python overhead"] = cats.get("Python overhead", 0.0) + unattributed
+    res.add("profile", "step total (runner loop, instrumented)", total_us, "us/step")
+    for cat in sorted(cats, key=lambda c: -cats[c]):
+        res.add("profile", f"by category: {cat}", cats[cat], "us/step", "step total", total_us, cats[cat] / total_us,
+                headline=True)
+    floor_us, bare_us = median(floors) * 1e6, median(bares) * 1e6
+    res.add("profile", "SUMO alone, ego moved along the same path (moveToXY + step)", floor_us, "us/step",
+            "step total", total_us, floor_us / total_us, note="what SUMO costs the co-sim, no Python around it")
+    res.add("profile", "SUMO alone, ego driven by SUMO (bare)", bare_us, "us/step", "SUMO alone, ego moved",
+            floor_us, bare_us / floor_us)
+    res.add("profile", "co-sim step / bare step (this section)", total_us, "us/step", "bare", bare_us,
+            bare_us / total_us, ">= 0.5", bare_us / total_us >= 0.5, note="ratio = bare / co-sim (runner loop)")
+    res.add("profile", "a step at 0.5 x bare speed may take", 2 * bare_us, "us/step", "step total", total_us,
+            2 * bare_us / total_us, note="Python budget = this - SUMO alone (ego moved)")
+    if latency_us:
+        res.add("profile", "controller in the loop vs on recorded snapshots (section 2, pinned)", per["controller"],
+                "us/step", "section 2 median", latency_us, per["controller"] / latency_us,
+                note="in the loop SUMO's step evicts the actor's 0.5 MB of weights from the caches")
+    res.add("profile", "steps (episodes of <= 1000 steps, seeds 0..) / repeats (median)",
+            f"{min(done)} ({n_ep} episodes) / {cfg.profile_repeats}")
+
+
+# --------------------------------------------------------------------------------------------- main
+def summary_rows(res: Results) -> pd.DataFrame:
+    df = res.frame()
+    return df[df["headline"]]
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="the ~2 minute version (fewer steps and repeats)")
+    ap.add_argument("--csv", type=Path, default=None, help="write every figure to this CSV file")
+    ap.add_argument("--only", default="cosim,latency,ddpg,batch,profile",
+                    help="comma-separated sections to run (default: all)")
+    a = ap.parse_args(argv)
+    cfg = QUICK if a.quick else FULL
+    only = {s.strip() for s in a.only.split(",") if s.strip()}
+    unknown = only - {"cosim", "latency", "ddpg", "batch", "profile"}
+    if unknown:
+        ap.error(f"unknown sections {sorted(unknown)}")
+    res = Results()
+    t_all = time.perf_counter()
+    describe_machine(res)
+    print_table(res.frame("machine"), "machine")
+    from cosim.tracks import load_track
+
+    load_track("oval")  # build the net before timing anything
+    cosim = None
+    shared: dict[str, object] = {}
+    timings = {}
+    sections = [
+        ("cosim", "1. co-simulation steps/s vs bare libsumo and vs TraCI", lambda: section_cosim(res, cfg)),
+        ("latency", "2. fusion controller decision time per step (one core)",
+         lambda: section_latency(res, cfg, 1e6 / cosim[PROFILE_VEHICLES]["cosim"] if cosim else None)),
+        ("ddpg", "3. DDPG learner updates/s vs a plain torch loop and the arithmetic floor",
+         lambda: section_ddpg(res, cfg)),
+        ("batch", "4. batch throughput: workers, runs, traffic", lambda: section_batch(res, cfg)),
+        ("profile", f"5. per-step profile of the co-simulation loop ({CONTROLLER}, {PROFILE_VEHICLES} vehicles)",
+         lambda: section_profile(res, cfg, cast("float | None", shared.get("latency")))),
+    ]
+    for key, title, fn in sections:
+        if key not in only:
+            continue
+        t0 = time.perf_counter()
+        gc.collect()
+        out = fn()
+        shared[key] = out
+        if key == "cosim":
+            cosim = out
+        timings[key] = time.perf_counter() - t0
+        print_table(res.frame(key), f"{title}  [{timings[key]:.0f} s]")
+    la = os.getloadavg()
+    res.add("machine", "load average at end (1/5/15 min)", " / ".join(f"{x:.2f}" for x in la))
+    res.add("machine", "suite wall time", time.perf_counter() - t_all, "s", "", None, None,
+            "< 600 s" if not a.quick else "~120 s")
+    summ = summary_rows(res)
+    if len(summ):
+        print_table(summ, "goals")
+    print(f"\nload average at end (1/5/15 min): {res.rows[-2]['value']}; suite wall time "
+          f"{res.rows[-1]['value']:.0f} s")
+    if a.csv:
+        a.csv.parent.mkdir(parents=True, exist_ok=True)
+        res.frame().to_csv(a.csv, index=False)
+        print(f"wrote {a.csv}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
