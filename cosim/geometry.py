@@ -119,11 +119,18 @@ def _simplify(points: np.ndarray, tol: float, max_gap: int) -> list[int]:
 
 
 @lru_cache(maxsize=64)
-def _ray_angles(angles_deg: tuple[float, ...]) -> np.ndarray:
-    """Angles [rad] of the rays, clockwise from the heading (cached per sensor layout)."""
+def _ray_basis(angles_deg: tuple[float, ...]) -> np.ndarray:
+    """(2n, 2) rotations from the car frame into each ray's frame (cached per sensor layout).
+
+    Ray k points ``radians(angles_deg[k])`` clockwise from the heading. For a point (fwd, left) in the car
+    frame, row k gives its offset from the ray line (+ = left of the ray) and row n + k its distance along
+    the ray: ``[[cos a, sin a]] @ (left, fwd)`` and ``[[-sin a, cos a]] @ (left, fwd)``.
+    """
     a = np.radians(np.asarray(angles_deg, dtype=float))
-    a.setflags(write=False)
-    return a
+    c, s = np.cos(a), np.sin(a)
+    basis = np.vstack((np.column_stack((c, s)), np.column_stack((-s, c))))
+    basis.setflags(write=False)
+    return basis
 
 
 class Track:
@@ -227,23 +234,19 @@ class Track:
         right.setflags(write=False)
         self._left, self._right = left, right
         max_gap = max(2, round(BORDER_MAX_SEGMENT_M * self._n / self.length))
-        rows: list[tuple[float, float, float, float, float]] = []
+        # per border: the kept vertices of the closed chain twice over (arc length of each segment start, +
+        # length on the second lap), so that any window of segments along s is one contiguous slice
+        chains = []
         for border in (left, right):
             closed = np.vstack((border, border[:1]))
             idx = _simplify(closed, BORDER_TOLERANCE_M, max_gap)
-            for i, j in zip(idx[:-1], idx[1:], strict=True):
-                a, b = closed[i], closed[j]
-                rows.append((float(self.s_nodes[i]), a[0], a[1], b[0] - a[0], b[1] - a[1]))
-        rows.sort(key=lambda r: r[0])
-        tab = np.asarray(rows, dtype=float)
-        self._n_border = len(tab)
-        doubled = np.vstack((tab, tab))
-        doubled[len(tab):, 0] += self.length
-        self._b_start = doubled[:, 0].tolist()
-        self._bz0 = doubled[:, 1] + 1j * doubled[:, 2]  # segment starts as complex numbers [m]
-        self._bz1 = self._bz0 + (doubled[:, 3] + 1j * doubled[:, 4])  # segment ends
-        self._bz0.setflags(write=False)
-        self._bz1.setflags(write=False)
+            verts = closed[idx[:-1]]
+            s0 = [float(self.s_nodes[i]) for i in idx[:-1]]
+            chains.append((np.vstack((verts, verts, verts[:1])), s0 + [s + self.length for s in s0]))
+        (self._bl_xy, self._bl_s), (self._br_xy, self._br_s) = chains
+        self._bl_xy.setflags(write=False)
+        self._br_xy.setflags(write=False)
+        self._border_windows: dict[tuple[int, int, int, int], np.ndarray] = {}
 
     def __setattr__(self, key: str, value: Any) -> None:
         """Attributes are set once in ``__init__`` (the track is shared between episodes)."""

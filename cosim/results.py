@@ -48,6 +48,8 @@ def mean_ci95(values: pd.Series | np.ndarray) -> tuple[float, float, int]:
     if n < 2:
         return m, float("nan"), n
     sd = float(v.std(ddof=1))
+    if sd <= 1e-12 * max(1.0, abs(m)):  # identical runs: round-off, not spread
+        return m, 0.0, n
     return m, _t_quantile(n) * sd / math.sqrt(n), n
 
 
