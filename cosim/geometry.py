@@ -133,6 +133,24 @@ def _ray_basis(angles_deg: tuple[float, ...]) -> np.ndarray:
     return basis
 
 
+@lru_cache(maxsize=64)
+def _sentinel(n: int, max_range: float) -> np.ndarray:
+    """(2n, 2) ray-frame ends of a segment that crosses every ray at ``max_range`` (see range_finders)."""
+    out = np.empty((2 * n, 2))
+    out[:n] = (-1.0, 1.0)
+    out[n:] = max_range
+    out.setflags(write=False)
+    return out
+
+
+@lru_cache(maxsize=256)
+def _row_starts(n: int, w: int) -> np.ndarray:
+    """Flat index of the first column of each of n rows of width w."""
+    out = np.arange(n) * w
+    out.setflags(write=False)
+    return out
+
+
 class Track:
     """Closed road axis of a looped SUMO track with a fast curvilinear frame (see the module docstring).
 
@@ -424,6 +442,41 @@ class Track:
         return self._left, self._right
 
     # ------------------------------------------------------------------ range finders
+    def _locate(self, x: float, y: float, s_hint: float | None) -> tuple[float, float]:
+        """(s, e) of :meth:`project` (same search, same arithmetic), without the heading and curvature."""
+        found = None
+        if s_hint is not None:
+            found = self._walk(self._segment_of(float(s_hint) % self.length), x, y)
+            if found is not None and abs(found[2]) > 2.0 * self.width:
+                found = None
+        i, t, e = found if found is not None else self._global(x, y)
+        s = self._s_list[i] + t * self._len_list[i]
+        if s >= self.length:
+            s -= self.length
+        return s, e
+
+    def _border_window(self, key: tuple[int, int, int, int]) -> np.ndarray:
+        """(3, W) homogeneous columns (x, y, 1) of the border segments in a window, cached per window.
+
+        ``key`` = (first, end) segment index on the doubled left chain, then on the right chain. Layout: two
+        placeholder columns (the per-ray sentinel segment, overwritten in ray space), a NaN column, the left
+        vertices, NaN, the right vertices, NaN. A NaN vertex makes no segment with its neighbours, so the
+        chains, the sentinel and consecutive rays (rows, once flattened) never pair up.
+        """
+        win = self._border_windows.get(key)
+        if win is None:
+            a0, a1, b0, b1 = key
+            gap = np.full((1, 3), np.nan)
+            cols = np.vstack((np.zeros((2, 3)), gap,
+                              np.column_stack((self._bl_xy[a0:a1 + 1], np.ones(a1 + 1 - a0))), gap,
+                              np.column_stack((self._br_xy[b0:b1 + 1], np.ones(b1 + 1 - b0))), gap))
+            win = np.ascontiguousarray(cols.T)
+            win.setflags(write=False)
+            if len(self._border_windows) >= 4096:
+                self._border_windows.clear()
+            self._border_windows[key] = win
+        return win
+
     def range_finders(self, x: float, y: float, yaw: float, angles_deg: tuple[float, ...] | list[float],
                       max_range: float = 200.0, s_hint: float | None = None) -> np.ndarray:
         """Distances [m] from (x, y) to the road borders along ``yaw - radians(angle)`` for each angle.
@@ -432,30 +485,41 @@ class Track:
         within ``max_range`` reads ``max_range``. Off the road (|e| > width/2) every entry is -1, as TORCS.
         Only border segments within about [s - 40, s + max_range + 20] m of arc length are tested.
         """
-        ang = _ray_angles(tuple(angles_deg))
-        proj = self.project(x, y, yaw, s_hint)
-        if abs(proj.e) > 0.5 * self.width:
-            return np.full(len(ang), -1.0)
+        basis = _ray_basis(tuple(angles_deg))
+        n = len(basis) // 2
+        s, e = self._locate(x, y, s_hint)
+        if abs(e) > 0.5 * self.width:
+            return np.full(n, -1.0)
         span = max_range + 2.0 * BORDER_MAX_SEGMENT_M + 20.0
         if span >= self.length:
-            j0, j1 = 0, self._n_border
+            key = (0, len(self._bl_s) // 2, 0, len(self._br_s) // 2)
         else:
-            s_lo = (proj.s - 2.0 * BORDER_MAX_SEGMENT_M) % self.length
-            j0 = bisect.bisect_left(self._b_start, s_lo)
-            j1 = bisect.bisect_right(self._b_start, s_lo + span)
-        # rotate the border segments into each ray's frame (ray = +real axis from the car)
-        o = complex(x, y)
-        rot = np.exp(1j * (ang - yaw))[:, None]
-        a = rot * (self._bz0[j0:j1] - o)
-        b = rot * (self._bz1[j0:j1] - o)
-        k, j = np.nonzero(a.imag * b.imag <= 0.0)  # segment ends on both sides of the ray line
-        pa = a[k, j]
-        pb = b[k, j]
-        den = pb.imag - pa.imag
-        flat = den == 0.0  # segment lying on the ray line: ignored (its neighbours are hit)
-        den[flat] = 1.0
-        r = pa.real - pa.imag * (pb.real - pa.real) / den
-        ok = (r > 0.0) & ~flat
-        out = np.full(len(ang), max_range)
-        np.minimum.at(out, k[ok], r[ok])
-        return np.minimum(out, max_range)
+            s_lo = (s - 2.0 * BORDER_MAX_SEGMENT_M) % self.length
+            s_hi = s_lo + span
+            key = (bisect.bisect_left(self._bl_s, s_lo), bisect.bisect_right(self._bl_s, s_hi),
+                   bisect.bisect_left(self._br_s, s_lo), bisect.bisect_right(self._br_s, s_hi))
+        win = self._border_window(key)
+        # world -> car frame (left, forward; homogeneous), then car -> ray frames: one (2n, W) product whose
+        # rows 0..n-1 are each vertex's offset from ray k's line, rows n..2n-1 its distance along the ray
+        cy, sy = math.cos(yaw), math.sin(yaw)
+        to_car = np.array(((-sy, cy, sy * x - cy * y), (cy, sy, -(cy * x + sy * y))))
+        ray = (basis @ to_car) @ win
+        ray[:, :2] = _sentinel(n, max_range)  # segment (max_range, -1) -> (max_range, +1): every ray hits it
+        w = ray.shape[1]
+        side = ray[:n].ravel()
+        along = ray[n:].ravel()
+        i = (side[:-1] * side[1:] <= 0.0).nonzero()[0]  # segment ends on both sides of the ray line
+        j = i + 1
+        sa = side[i]
+        ra = along[i]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # a segment lying on the ray line (0/0) gives NaN and is ignored (its neighbours are hit)
+            r = ra - sa * (along[j] - ra) / (side[j] - sa)
+        if not 0.0 < max_range < math.inf:  # degenerate range: reduce as the plain definition does
+            ok = r > 0.0
+            out = np.full(n, max_range)
+            np.minimum.at(out, i[ok] // w, r[ok])
+            return np.minimum(out, max_range)
+        r[r <= 0.0] = np.nan  # behind the car
+        # i is sorted by ray; each ray's run starts at its sentinel (r = max_range); fmin skips the NaNs
+        return np.fmin.reduceat(r, np.searchsorted(i, _row_starts(n, w)))
