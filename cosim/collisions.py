@@ -41,16 +41,38 @@ class Box:
         )
 
 
+_HALF_PI = math.pi / 2
+_NEAR_TOUCH_M = 1e-6  # below this gap, the gap is recomputed edge by edge (the reference definition)
+
+_Corners = tuple[tuple[float, float], ...]
+_Axes = tuple[tuple[float, float], tuple[float, float]]
+
+
+def _axes(yaw: float) -> _Axes:
+    """The two separating-axis directions of a box with heading ``yaw`` (along, across)."""
+    return (math.cos(yaw), math.sin(yaw)), (math.cos(yaw + _HALF_PI), math.sin(yaw + _HALF_PI))
+
+
+def _separated(ca: _Corners, cb: _Corners, axes: _Axes) -> bool:
+    """True when one of ``axes`` separates the two corner sets (touching is not separated)."""
+    (a0x, a0y), (a1x, a1y), (a2x, a2y), (a3x, a3y) = ca
+    (b0x, b0y), (b1x, b1y), (b2x, b2y), (b3x, b3y) = cb
+    for ux, uy in axes:
+        p0, p1, p2, p3 = a0x * ux + a0y * uy, a1x * ux + a1y * uy, a2x * ux + a2y * uy, a3x * ux + a3y * uy
+        q0, q1, q2, q3 = b0x * ux + b0y * uy, b1x * ux + b1y * uy, b2x * ux + b2y * uy, b3x * ux + b3y * uy
+        if max(p0, p1, p2, p3) < min(q0, q1, q2, q3) or max(q0, q1, q2, q3) < min(p0, p1, p2, p3):
+            return True
+    return False
+
+
+def _overlap(ca: _Corners, axes_a: _Axes, cb: _Corners, axes_b: _Axes) -> bool:
+    """Separating-axis test on precomputed corners and axes (a's axes first, as :func:`boxes_overlap`)."""
+    return not (_separated(ca, cb, axes_a) or _separated(ca, cb, axes_b))
+
+
 def boxes_overlap(a: Box, b: Box) -> bool:
     """Separating-axis test for two oriented rectangles: True when they intersect (touching counts)."""
-    ca, cb = a.corners(), b.corners()
-    for yaw in (a.yaw, a.yaw + math.pi / 2, b.yaw, b.yaw + math.pi / 2):
-        ux, uy = math.cos(yaw), math.sin(yaw)
-        pa = [px * ux + py * uy for px, py in ca]
-        pb = [px * ux + py * uy for px, py in cb]
-        if max(pa) < min(pb) or max(pb) < min(pa):
-            return False
-    return True
+    return _overlap(a.corners(), _axes(a.yaw), b.corners(), _axes(b.yaw))
 
 
 def _point_segment_dist(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
@@ -60,11 +82,8 @@ def _point_segment_dist(px: float, py: float, ax: float, ay: float, bx: float, b
     return math.hypot(px - ax - t * abx, py - ay - t * aby)
 
 
-def box_gap(a: Box, b: Box) -> float:
-    """Shortest distance between the two bodies [m]; 0 when they overlap."""
-    if boxes_overlap(a, b):
-        return 0.0
-    ca, cb = a.corners(), b.corners()
+def _edge_gap(ca: _Corners, cb: _Corners) -> float:
+    """Smallest corner-to-edge distance between two separated rectangles [m] (the reference definition)."""
     best = math.inf
     for p, poly in ((ca, cb), (cb, ca)):
         for k in range(4):
@@ -72,6 +91,50 @@ def box_gap(a: Box, b: Box) -> float:
             for px, py in p:
                 best = min(best, _point_segment_dist(px, py, ax, ay, bx, by))
     return best
+
+
+def _corner_gap(dx: float, dy: float, ca: float, sa: float, ahl: float, ahw: float,
+                cb: float, sb: float, bhl: float, bhw: float) -> float:
+    """Distance [m] from rectangle A to the nearest corner of rectangle B (not inside A).
+
+    (dx, dy): B's centre minus A's [m]; (ca, sa), (cb, sb): cos/sin of the headings; half lengths/widths.
+    Each corner of B is taken into A's frame, where its distance to A is hypot of the excess over the
+    half extents.
+    """
+    px = ca * dx + sa * dy  # B's centre in A's frame
+    py = ca * dy - sa * dx
+    rc = cb * ca + sb * sa  # B's heading relative to A's
+    rs = sb * ca - cb * sa
+    ux, uy = rc * bhl, rs * bhl  # half length / half width vectors of B in A's frame
+    vx, vy = -rs * bhw, rc * bhw
+    hypot = math.hypot
+    best = math.inf
+    for qx, qy in ((px + ux + vx, py + uy + vy), (px - ux + vx, py - uy + vy),
+                   (px - ux - vx, py - uy - vy), (px + ux - vx, py + uy - vy)):
+        ex = (qx if qx >= 0.0 else -qx) - ahl
+        ey = (qy if qy >= 0.0 else -qy) - ahw
+        d = hypot(ex if ex > 0.0 else 0.0, ey if ey > 0.0 else 0.0)
+        if d < best:
+            best = d
+    return best
+
+
+def _rect_gap(dx: float, dy: float, ca: float, sa: float, ahl: float, ahw: float,
+              cb: float, sb: float, bhl: float, bhw: float) -> float:
+    """Distance [m] between two separated rectangles: nearest corner of either to the other."""
+    g1 = _corner_gap(dx, dy, ca, sa, ahl, ahw, cb, sb, bhl, bhw)
+    g2 = _corner_gap(-dx, -dy, cb, sb, bhl, bhw, ca, sa, ahl, ahw)
+    return g1 if g1 < g2 else g2
+
+
+def box_gap(a: Box, b: Box) -> float:
+    """Shortest distance between the two bodies [m]; 0 when they overlap."""
+    ca, cb = a.corners(), b.corners()
+    if _overlap(ca, _axes(a.yaw), cb, _axes(b.yaw)):
+        return 0.0
+    gap = _rect_gap(b.x - a.x, b.y - a.y, math.cos(a.yaw), math.sin(a.yaw), abs(0.5 * a.length),
+                    abs(0.5 * a.width), math.cos(b.yaw), math.sin(b.yaw), abs(0.5 * b.length), abs(0.5 * b.width))
+    return gap if gap >= _NEAR_TOUCH_M else _edge_gap(ca, cb)
 
 
 @dataclass(frozen=True, slots=True)
@@ -102,16 +165,34 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
     rel: list[float] = []
     gaps: list[float] = []
     best_gap, best_id, ttc = NO_GAP_M, "", NO_TTC_S
+    ex, ey = ego.x, ego.y
     ego_half_diag = 0.5 * math.hypot(ego.length, ego.width)
     cos, sin, hypot = math.cos, math.sin, math.hypot
-    for i, vid in enumerate(nb.ids):
-        ox, oy, oyaw, ospeed = nb.x[i], nb.y[i], nb.yaw[i], nb.speed[i]
-        dx, dy = ox - ego.x, oy - ego.y
+    # the ego's side of the exact test, computed once (lazily: most steps test nobody exactly)
+    ego_corners: _Corners | None = None
+    ego_axes = _axes(ego.yaw)
+    (eca, esa), _ = ego_axes
+    ehl, ehw = abs(0.5 * ego.length), abs(0.5 * ego.width)
+    for vid, ox, oy, oyaw, ospeed, olen, owid in zip(nb.ids, nb.x, nb.y, nb.yaw, nb.speed, nb.length, nb.width,
+                                                    strict=True):
+        dx, dy = ox - ex, oy - ey
         dist = hypot(dx, dy)
-        reach = ego_half_diag + 0.5 * hypot(nb.length[i], nb.width[i])
-        rvx, rvy = ospeed * cos(oyaw) - ego_vx, ospeed * sin(oyaw) - ego_vy
+        reach = ego_half_diag + 0.5 * hypot(olen, owid)
+        oc, os_ = cos(oyaw), sin(oyaw)
+        rvx, rvy = ospeed * oc - ego_vx, ospeed * os_ - ego_vy
         if dist <= reach + exact_margin_m:
-            gap = box_gap(ego, Box(ox, oy, oyaw, nb.length[i], nb.width[i]))
+            # farther apart than the two circumscribed circles: disjoint, no separating-axis test needed
+            gap = 1.0 if dist > reach + _NEAR_TOUCH_M else -1.0
+            if gap < 0.0:
+                if ego_corners is None:
+                    ego_corners = ego.corners()
+                other = Box(ox, oy, oyaw, olen, owid)
+                if _overlap(ego_corners, ego_axes, other.corners(), _axes(oyaw)):
+                    gap = 0.0
+            if gap != 0.0:
+                gap = _rect_gap(dx, dy, eca, esa, ehl, ehw, oc, os_, abs(0.5 * olen), abs(0.5 * owid))
+                if gap < _NEAR_TOUCH_M:  # (nearly) touching: the reference definition decides
+                    gap = box_gap(ego, Box(ox, oy, oyaw, olen, owid))
             if gap <= 0.0:
                 partners.append(vid)
                 rel.append(hypot(rvx, rvy))
@@ -120,9 +201,11 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
         gaps.append(gap)
         if gap < best_gap:
             best_gap, best_id = gap, vid
-        closing = -(dx * rvx + dy * rvy) / max(dist, 1e-6)  # > 0 when approaching [m/s]
-        if closing > 1e-3 and gap / closing < ttc:
-            ttc = gap / closing
+        closing = -(dx * rvx + dy * rvy) / (1e-6 if 1e-6 > dist else dist)  # > 0 when approaching [m/s]
+        if closing > 1e-3:
+            t = gap / closing
+            if t < ttc:
+                ttc = t
     return Contact(tuple(partners), best_gap, best_id, ttc, tuple(rel), tuple(gaps))
 
 

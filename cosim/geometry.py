@@ -30,6 +30,8 @@ CURVATURE_SMOOTHING_M = 6.0
 BORDER_TOLERANCE_M = 0.03
 BORDER_MAX_SEGMENT_M = 20.0
 _WALK_LIMIT = 48
+_SENTINEL_SIDE = np.array((-1.0, 1.0))
+_SENTINEL_SIDE.setflags(write=False)
 
 
 def wrap_angle(a: float) -> float:
@@ -119,28 +121,16 @@ def _simplify(points: np.ndarray, tol: float, max_gap: int) -> list[int]:
 
 
 @lru_cache(maxsize=64)
-def _ray_basis(angles_deg: tuple[float, ...]) -> np.ndarray:
-    """(2n, 2) rotations from the car frame into each ray's frame (cached per sensor layout).
-
-    Ray k points ``radians(angles_deg[k])`` clockwise from the heading. For a point (fwd, left) in the car
-    frame, row k gives its offset from the ray line (+ = left of the ray) and row n + k its distance along
-    the ray: ``[[cos a, sin a]] @ (left, fwd)`` and ``[[-sin a, cos a]] @ (left, fwd)``.
-    """
+def _ray_angles(angles_deg: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Per sensor layout (cached): i * the ray angles [rad] (clockwise from the heading) twice over, and
+    the phases (i, ..., i, 1, ..., 1) that turn ``conj(rot)`` into the rows (sin, cos) and (cos, -sin)."""
     a = np.radians(np.asarray(angles_deg, dtype=float))
-    c, s = np.cos(a), np.sin(a)
-    basis = np.vstack((np.column_stack((c, s)), np.column_stack((-s, c))))
-    basis.setflags(write=False)
-    return basis
-
-
-@lru_cache(maxsize=64)
-def _sentinel(n: int, max_range: float) -> np.ndarray:
-    """(2n, 2) ray-frame ends of a segment that crosses every ray at ``max_range`` (see range_finders)."""
-    out = np.empty((2 * n, 2))
-    out[:n] = (-1.0, 1.0)
-    out[n:] = max_range
-    out.setflags(write=False)
-    return out
+    n = len(a)
+    ia = 1j * np.concatenate((a, a))
+    phase = np.concatenate((np.full(n, 1j), np.ones(n, dtype=complex)))
+    ia.setflags(write=False)
+    phase.setflags(write=False)
+    return ia, phase
 
 
 @lru_cache(maxsize=256)
@@ -456,21 +446,19 @@ class Track:
         return s, e
 
     def _border_window(self, key: tuple[int, int, int, int]) -> np.ndarray:
-        """(3, W) homogeneous columns (x, y, 1) of the border segments in a window, cached per window.
+        """The border vertices of a window as complex numbers x + iy [m], cached per window.
 
         ``key`` = (first, end) segment index on the doubled left chain, then on the right chain. Layout: two
-        placeholder columns (the per-ray sentinel segment, overwritten in ray space), a NaN column, the left
-        vertices, NaN, the right vertices, NaN. A NaN vertex makes no segment with its neighbours, so the
-        chains, the sentinel and consecutive rays (rows, once flattened) never pair up.
+        placeholders (the per-ray sentinel segment, overwritten in ray space), a NaN, the left vertices, NaN,
+        the right vertices, NaN. A NaN vertex makes no segment with its neighbours, so the chains, the
+        sentinel and consecutive rays (rows, once flattened) never pair up.
         """
         win = self._border_windows.get(key)
         if win is None:
             a0, a1, b0, b1 = key
-            gap = np.full((1, 3), np.nan)
-            cols = np.vstack((np.zeros((2, 3)), gap,
-                              np.column_stack((self._bl_xy[a0:a1 + 1], np.ones(a1 + 1 - a0))), gap,
-                              np.column_stack((self._br_xy[b0:b1 + 1], np.ones(b1 + 1 - b0))), gap))
-            win = np.ascontiguousarray(cols.T)
+            gap = np.full((1, 2), np.nan)
+            xy = np.vstack((np.zeros((2, 2)), gap, self._bl_xy[a0:a1 + 1], gap, self._br_xy[b0:b1 + 1], gap))
+            win = xy[:, 0] + 1j * xy[:, 1]
             win.setflags(write=False)
             if len(self._border_windows) >= 4096:
                 self._border_windows.clear()
@@ -485,8 +473,8 @@ class Track:
         within ``max_range`` reads ``max_range``. Off the road (|e| > width/2) every entry is -1, as TORCS.
         Only border segments within about [s - 40, s + max_range + 20] m of arc length are tested.
         """
-        basis = _ray_basis(tuple(angles_deg))
-        n = len(basis) // 2
+        ia, phase = _ray_angles(tuple(angles_deg))
+        n = len(ia) // 2
         s, e = self._locate(x, y, s_hint)
         if abs(e) > 0.5 * self.width:
             return np.full(n, -1.0)
@@ -498,13 +486,16 @@ class Track:
             s_hi = s_lo + span
             key = (bisect.bisect_left(self._bl_s, s_lo), bisect.bisect_right(self._bl_s, s_hi),
                    bisect.bisect_left(self._br_s, s_lo), bisect.bisect_right(self._br_s, s_hi))
-        win = self._border_window(key)
-        # world -> car frame (left, forward; homogeneous), then car -> ray frames: one (2n, W) product whose
-        # rows 0..n-1 are each vertex's offset from ray k's line, rows n..2n-1 its distance along the ray
-        cy, sy = math.cos(yaw), math.sin(yaw)
-        to_car = np.array(((-sy, cy, sy * x - cy * y), (cy, sy, -(cy * x + sy * y))))
-        ray = (basis @ to_car) @ win
-        ray[:, :2] = _sentinel(n, max_range)  # segment (max_range, -1) -> (max_range, +1): every ray hits it
+        # rot_k = exp(i (angle_k - yaw)) turns vertex q (relative to the car) into ray k's frame (ray = +x):
+        # side[k, v] = Im(rot_k q_v) = cos qy + sin qx is its offset from the ray line (+ = left) and
+        # along[k, v] = Re(rot_k q_v) = cos qx - sin qy its distance along the ray; one (2n, 2) @ (2, W) product
+        basis = (np.exp(complex(0.0, yaw) - ia) * phase).view(np.float64).reshape(2 * n, 2)
+        q = (self._border_window(key) - complex(x, y)).view(np.float64).reshape(-1, 2).T
+        ray = basis @ q
+        regular = 0.0 < max_range < math.inf
+        # segment (max_range, -1) -> (max_range, +1) in every ray's frame: each ray hits it at max_range
+        ray[:n, :2] = _SENTINEL_SIDE
+        ray[n:, :2] = max_range if regular else 0.0
         w = ray.shape[1]
         side = ray[:n].ravel()
         along = ray[n:].ravel()
@@ -512,14 +503,15 @@ class Track:
         j = i + 1
         sa = side[i]
         ra = along[i]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            # a segment lying on the ray line (0/0) gives NaN and is ignored (its neighbours are hit)
-            r = ra - sa * (along[j] - ra) / (side[j] - sa)
-        if not 0.0 < max_range < math.inf:  # degenerate range: reduce as the plain definition does
+        den = side[j] - sa
+        if np.count_nonzero(den) < len(den):  # a segment lying on the ray line: ignored (its neighbours are hit)
+            den[den == 0.0] = np.nan
+        r = ra - sa * (along[j] - ra) / den
+        if not regular:  # zero, negative, infinite or NaN range: reduce as the plain definition does
             ok = r > 0.0
             out = np.full(n, max_range)
             np.minimum.at(out, i[ok] // w, r[ok])
             return np.minimum(out, max_range)
         r[r <= 0.0] = np.nan  # behind the car
         # i is sorted by ray; each ray's run starts at its sentinel (r = max_range); fmin skips the NaNs
-        return np.fmin.reduceat(r, np.searchsorted(i, _row_starts(n, w)))
+        return np.fmin.reduceat(r, i.searchsorted(_row_starts(n, w)))

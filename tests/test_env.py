@@ -39,7 +39,10 @@ def test_registered_env_spaces_reward_and_info() -> None:
 
 
 def test_opponents_are_appended_on_request() -> None:
-    env = LoopTrackEnv("paper_c_close_opponent", opponents=True)
+    scn = cosim.env.load_scenario("paper_c_close_opponent").with_overrides(
+        vehicles=[{"id": "opponent", "ahead_m": 20.0, "lane": 1, "speed_mps": 15.0}]
+    )
+    env = LoopTrackEnv(scn, opponents=True)
     try:
         obs, _ = env.reset(seed=0)
         assert obs.shape == (29 + 36,)
