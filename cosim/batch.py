@@ -262,12 +262,19 @@ def failed_summary(job: Job, reason: str, wall_time_s: float = float("nan")) -> 
     return row
 
 
+def remove_partial(out_dir: Path, job: Job) -> None:
+    """Remove the temporary files an interrupted write left in a run's folder (never a finished file)."""
+    for tmp in run_dir(out_dir, job).glob(".*.tmp"):
+        tmp.unlink(missing_ok=True)
+
+
 def write_failed(out_dir: Path, job: Job, reason: str, wall_time_s: float) -> dict[str, object]:
     from cosim.runner import write_parquet_atomic
 
     d = run_dir(out_dir, job)
     for stale in ("trace.parquet", "collisions.parquet"):  # from an earlier attempt of this run
         (d / stale).unlink(missing_ok=True)
+    remove_partial(out_dir, job)  # a worker killed mid-write (timeout, crash)
     row = failed_summary(job, reason, wall_time_s)
     try:
         write_parquet_atomic(pd.DataFrame([row]), d / "summary.parquet")
@@ -445,6 +452,8 @@ def _run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: floa
                 w.kill()
             with contextlib.suppress(Exception):
                 w.conn.close()
+            if w.job is not None:
+                remove_partial(out_dir, w.job)  # a worker stopped mid-write leaves its temporary file
 
 
 # ----------------------------------------------------------------------------------------------- ray
