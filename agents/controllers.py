@@ -4,11 +4,13 @@
 * ``ddpg``: the shipped policy alone (delta_l, tau_l);
 * ``apf_tracking``: the two safety controllers without the policy (beta = lambda = 0.5);
 * ``tracking``: path tracking alone (delta_p, tau_p);
+* ``fusion_exact``: the fusion with the exact-geometry APF instead of the paper's sector sums;
 * ``sumo``: SUMO's own driver models (registered in :mod:`agents.registry`).
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +20,7 @@ from agents.base import Command, Controller
 from agents.ddpg import CheckpointError, DDPGController, load_checkpoint
 from agents.fusion import PAPER_WEIGHTS, FusionWeights, fuse
 from agents.registry import ControllerContext, register
-from agents.tracking import PathTrackingController
+from agents.tracking import PAPER_TRACKING, PathTrackingController
 from cosim.observation import layout_flags, observation_vector
 from cosim.sensors import TorcsSensors
 
@@ -71,10 +73,6 @@ def _short_reason(path: Path, msg: str) -> str:
 def tracking_for(ctx: ControllerContext) -> PathTrackingController:
     """Path tracking cruising at the context's target speed; it slows by the target per unit of steer."""
     target = ctx.target_speed_mps * MPS_TO_KMH
-    from dataclasses import replace
-
-    from agents.tracking import PAPER_TRACKING
-
     return PathTrackingController(replace(PAPER_TRACKING, target_speed_kmh=target, steer_slowdown_kmh=target))
 
 
