@@ -121,8 +121,6 @@ def test_report_writes_markdown_and_plots(batch: tuple[Path, pd.DataFrame, list[
     assert len(pd.read_csv(out / "by_scenario.csv")) == 2
 
 
-@pytest.mark.skipif(not (ROOT / "agents" / "policies" / "ddpg_oval.pt").is_file(),
-                    reason="needs the trained policy agents/policies/ddpg_oval.pt")
 def test_report_plots_the_fusion_decomposition(tmp_path: Path) -> None:
     from analysis.report import write_report
 

@@ -15,7 +15,6 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from agents.controllers import DEFAULT_POLICY
 from agents.ddpg import DDPG, load_checkpoint, load_learner
 from agents.train import LOG_NAME, TrainConfig, train
 from cosim.env import LoopTrackEnv
@@ -74,7 +73,6 @@ def test_short_training_beats_untrained(tmp_path: Path) -> None:
     assert trained >= 1.5 * base and trained >= base + 10.0, (base, trained)
 
 
-@pytest.mark.skipif(not DEFAULT_POLICY.exists(), reason="no shipped policy")
 def test_shipped_policy_laps_oval() -> None:
     """Three laps of oval_empty without leaving the road at >= 60% of the speed limit (15 m/s)."""
     from cosim.runner import run_episode
