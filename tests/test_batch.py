@@ -20,7 +20,6 @@ from cosim.suites import SUITE_DIR, SuiteError, load_suite, parse_seeds
 
 SCN = "oval_traffic30"
 DUR = 20.0
-ROOT = Path(__file__).resolve().parent.parent
 
 
 def _normal_jobs() -> list[Job]:
