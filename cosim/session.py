@@ -29,6 +29,7 @@ BG_TYPE = "bg"
 NAMED_TYPE = "named"
 EGO_TYPE = "ego"
 MAX_SPEED_FOR_ROUTES_MPS = 70.0  # routes repeat the loop enough times for this speed over the episode
+MAX_ROUTE_REPEAT = 2_000  # ... but at most this often (2000 laps of 1 km at 30 m/s: 18 h of simulated time)
 CONTEXT_RANGE_M = 200.0
 # keepRoute bits for moveToXY: bit 1 = place at the exact position (lateral offset kept, even off the lanes)
 MOVE_EXACT = 2
@@ -123,7 +124,8 @@ class SumoSession:
     def _write_routes(self, folder: Path) -> Path:
         tr, edges = self.scenario.traffic, self.track.edges
         # SUMO copies a repeated route into every vehicle: repeat only as often as an episode can need
-        repeat = math.ceil(self.scenario.duration_s * MAX_SPEED_FOR_ROUTES_MPS / self.track.length) + 2
+        laps = math.ceil(self.scenario.duration_s * MAX_SPEED_FOR_ROUTES_MPS / self.track.length) + 2
+        repeat = min(laps, MAX_ROUTE_REPEAT)
         routes = []
         for k in range(len(edges)):
             rot = " ".join(edges[k:] + edges[:k])
