@@ -345,15 +345,7 @@ class Track:
         With ``s_hint`` (e.g. the previous step's s) only a few segments near it are visited (plain floats,
         a few microseconds); without it, all segments are searched at once with numpy.
         """
-        found = None
-        if s_hint is not None:
-            found = self._walk(self._segment_of(float(s_hint) % self.length), x, y)
-            if found is not None and abs(found[2]) > 2.0 * self.width:
-                found = None  # far off the road: let the global search decide
-        i, t, e = found if found is not None else self._global(x, y)
-        s = self._s_list[i] + t * self._len_list[i]
-        if s >= self.length:
-            s -= self.length
+        i, t, e, s = self._frame(x, y, s_hint)
         h = self._head_list[i] + t * self._dhead_list[i]
         k0 = self._kappa_list[i]
         k1 = self._kappa_list[(i + 1) % self._n]
@@ -432,18 +424,18 @@ class Track:
         return self._left, self._right
 
     # ------------------------------------------------------------------ range finders
-    def _locate(self, x: float, y: float, s_hint: float | None) -> tuple[float, float]:
-        """(s, e) of :meth:`project` (same search, same arithmetic), without the heading and curvature."""
+    def _frame(self, x: float, y: float, s_hint: float | None) -> tuple[int, float, float, float]:
+        """(segment, t along it, e [m], s [m]) of the point: a local walk from ``s_hint``, else a global search."""
         found = None
         if s_hint is not None:
             found = self._walk(self._segment_of(float(s_hint) % self.length), x, y)
             if found is not None and abs(found[2]) > 2.0 * self.width:
-                found = None
+                found = None  # far off the road: let the global search decide
         i, t, e = found if found is not None else self._global(x, y)
         s = self._s_list[i] + t * self._len_list[i]
         if s >= self.length:
             s -= self.length
-        return s, e
+        return i, t, e, s
 
     def _border_window(self, key: tuple[int, int, int, int]) -> np.ndarray:
         """The border vertices of a window as complex numbers x + iy [m], cached per window.
@@ -475,7 +467,7 @@ class Track:
         """
         ia, phase = _ray_angles(tuple(angles_deg))
         n = len(ia) // 2
-        s, e = self._locate(x, y, s_hint)
+        _, _, e, s = self._frame(x, y, s_hint)
         if abs(e) > 0.5 * self.width:
             return np.full(n, -1.0)
         span = max_range + 2.0 * BORDER_MAX_SEGMENT_M + 20.0
