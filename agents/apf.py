@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agents.base import Command
+from agents.base import NOTHING_EXTRA, Command
 from cosim.sensors import N_SECTORS, SECTOR_DEG, SENSOR_RANGE_M, TorcsSensors
 
 # Sector angles of the authors' sum, phi_i = (i+1)*10 deg, i = 0..35 [rad]; tables computed once.
@@ -183,7 +183,7 @@ class APFController:
     """The APF term alone as a :class:`~agents.base.Controller` (paper preset on the 36 opponent sectors)."""
 
     name = "apf"
-    drives_in_sumo = False
+    requirements = NOTHING_EXTRA  # reads the opponent sectors only
 
     def __init__(self, params: APFParams = PAPER_APF) -> None:
         self.params = params

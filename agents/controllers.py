@@ -16,12 +16,12 @@ from pathlib import Path
 import numpy as np
 
 from agents.apf import PAPER_APF, APFParams, apf_exact, apf_paper
-from agents.base import Command, Controller
+from agents.base import NOTHING_EXTRA, Command, Controller, Requirements
 from agents.ddpg import CheckpointError, DDPGController, load_checkpoint
 from agents.fusion import PAPER_WEIGHTS, FusionWeights, fuse
 from agents.registry import ControllerContext, register
 from agents.tracking import PAPER_TRACKING, PathTrackingController
-from cosim.observation import layout_flags, observation_vector
+from cosim.observation import observation_vector, sensors_for_layout
 from cosim.sensors import TorcsSensors
 
 MPS_TO_KMH = 3.6
@@ -30,7 +30,11 @@ DEFAULT_POLICY = POLICY_DIR / "ddpg_oval.pt"
 
 
 def load_policy(path: str | Path | None = None) -> DDPGController:
-    """The DDPG controller of a checkpoint (default: the shipped policy), its observation built to match."""
+    """The DDPG controller of a checkpoint (default: the shipped policy), its observation built to match.
+
+    The sensors come from the checkpoint's ``obs_layout`` (e.g. focus rays when it lists ``focus_0..4``),
+    and the controller requires exactly those, so the world measures them.
+    """
     path = Path(path) if path else DEFAULT_POLICY
     if not path.exists():
         raise CheckpointError(f"{path}: no such checkpoint (train one with `cosim train`, or pass --policy)")
@@ -41,14 +45,14 @@ def load_policy(path: str | Path | None = None) -> DDPGController:
     except CheckpointError as exc:
         raise CheckpointError(_short_reason(path, str(exc))) from None
     try:
-        focus, opponents = layout_flags(tuple(meta.obs_layout))
+        sensors = sensors_for_layout(meta.obs_layout)
     except ValueError as exc:
         raise CheckpointError(f"{path}: obs_layout: {exc}") from None
 
     def obs_fn(s: TorcsSensors):  # noqa: ANN202 - numpy array
-        return observation_vector(s, focus, opponents)
+        return observation_vector(s, sensors)
 
-    return DDPGController(policy, obs_fn)
+    return DDPGController(policy, obs_fn, Requirements(sensors=sensors, policy_path=str(path)))
 
 
 _TORCH_ZIP_MAGIC = b"PK\x03\x04"  # torch.save writes a zip archive
@@ -87,9 +91,6 @@ class FusionController:
     a 50 m cut-off): see :func:`agents.apf.apf_exact`.
     """
 
-    drives_in_sumo = False
-    needs_range_finders = True
-
     def __init__(self, name: str, policy: DDPGController | None, tracking: PathTrackingController,
                  weights: FusionWeights, apf: APFParams = PAPER_APF, authors_throttle: bool = True,
                  exact_apf: bool = False) -> None:
@@ -98,7 +99,7 @@ class FusionController:
         self.exact_apf = exact_apf
         if policy is None and weights.alpha != 0.0:
             raise ValueError("a fusion without a policy needs alpha = 0")
-        self.needs_range_finders = policy is not None
+        self.requirements = policy.requirements if policy is not None else NOTHING_EXTRA
 
     def reset(self, seed: int | None = None) -> None:
         self.tracking.reset(seed)
@@ -153,6 +154,4 @@ def make_apf_tracking(ctx: ControllerContext) -> Controller:
 
 @register("tracking", "the paper's path-tracking controller alone (delta_p, tau_p)")
 def make_tracking(ctx: ControllerContext) -> Controller:
-    ctrl = tracking_for(ctx)
-    ctrl.needs_range_finders = False  # type: ignore[attr-defined]
-    return ctrl
+    return tracking_for(ctx)

@@ -42,7 +42,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from agents.base import Command
+from agents.base import DEFAULT_REQUIREMENTS, Command, Requirements
 from cosim import __version__ as CODE_VERSION
 from cosim.sensors import TorcsSensors
 
@@ -560,17 +560,19 @@ class DDPGController:
     """The DDPG policy as a :class:`~agents.base.Controller`: ``obs_fn(sensors)`` -> actor -> (delta_l, tau_l).
 
     ``obs_fn`` builds the normalised observation vector in the checkpoint's layout (e.g.
-    ``lambda s: cosim.observation.observation_vector(s, meta.obs_layout)``). Non-finite observation entries
-    are replaced by 0 and flagged ``invalid_obs``.
+    ``lambda s: cosim.observation.observation_vector(s, sensors)``), and ``requirements`` lists the sensors
+    it reads (default: the 19 range finders). Non-finite observation entries are replaced by 0 and flagged
+    ``invalid_obs``.
     """
 
     name = "ddpg"
-    drives_in_sumo = False
 
     def __init__(self, policy: ActorInference | Callable[[np.ndarray], np.ndarray],
-                 obs_fn: Callable[[TorcsSensors], np.ndarray]) -> None:
+                 obs_fn: Callable[[TorcsSensors], np.ndarray],
+                 requirements: Requirements = DEFAULT_REQUIREMENTS) -> None:
         self.policy = policy
         self.obs_fn = obs_fn
+        self.requirements = requirements
 
     @classmethod
     def from_checkpoint(cls, path: str | os.PathLike[str], obs_fn: Callable[[TorcsSensors], np.ndarray],

@@ -37,7 +37,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from agents.base import Command
+from agents.base import NOTHING_EXTRA, Command
 from cosim.sensors import TorcsSensors
 
 
@@ -108,7 +108,7 @@ class PathTrackingController:
     """Path tracking as a :class:`~agents.base.Controller`: ``act`` gives steer = delta_p, accel = tau_p."""
 
     name = "tracking"
-    drives_in_sumo = False
+    requirements = NOTHING_EXTRA  # reads angle, trackPos, speed and wheel spin: no rays
 
     def __init__(self, params: TrackingParams = PAPER_TRACKING, target_speed_kmh: float | None = None) -> None:
         if target_speed_kmh is not None:
@@ -137,10 +137,7 @@ class PathTrackingController:
     def act(self, sensors: TorcsSensors) -> Command:
         p = self.params
         angle, track_pos = float(sensors.angle), float(sensors.track_pos)
-        # path_tracking_steer, inlined (per-step hot path): non-finite inputs count as 0, clipped to [-1, 1]
-        d_psi = angle if math.isfinite(angle) else 0.0
-        e = -(track_pos if math.isfinite(track_pos) else 0.0)
-        delta_p = min(1.0, max(-1.0, p.eta1 * d_psi + p.eta2 * e))
+        delta_p = path_tracking_steer(angle, track_pos, p)
         steer_for_target = self._applied_steer if self._applied_steer is not None else delta_p
         base = self._applied_accel if self._applied_accel is not None else self._tau
         self._applied_accel = None
@@ -158,7 +155,7 @@ class PathTrackingController:
             slip = traction_slip(w)
         invalid = not (math.isfinite(angle) and math.isfinite(track_pos) and math.isfinite(speed_x) and wheels_ok)
         speed = speed_x if math.isfinite(speed_x) else 0.0  # [km/h]
-        v_target = max(p.min_target_kmh, p.target_speed_kmh - abs(steer_for_target) * p.steer_slowdown_kmh)
+        v_target = target_speed(steer_for_target, p)
         tau = base + (p.throttle_step if speed < v_target else -p.throttle_step)
         boost = 0.0
         if speed < p.low_speed_kmh:

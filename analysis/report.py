@@ -24,6 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from cosim.metrics import aggregated  # noqa: E402
 from cosim.results import Results, load, write_by_scenario  # noqa: E402
 
 COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -211,21 +212,20 @@ def write_report(dir: Path | str) -> Path:
     comp = plot_comparison(by, plots / "comparison.png")
     if comp:
         lines += ["![controller comparison](plots/comparison.png)", ""]
-    safety = ["collisions_per_run", "collisions_per_km", "collision_share", "offroad_per_run", "min_gap_m",
-              "min_ttc_s"]
-    tracking = ["lat_dev_mean_m", "lat_dev_rms_m", "lat_dev_max_m", "heading_err_mean_rad", "speed_mean_mps"]
+    tables: dict[str, list[str]] = {}  # report table -> its metrics, from the registry (cosim.metrics)
+    for metric in aggregated():
+        if metric.report:
+            tables.setdefault(metric.report, []).append(metric.name)
     for scn in dict.fromkeys(s["scenario"]):
         g = by[by["scenario"] == scn]
         lines += [f"## {scn}", ""]
-        t1 = pd.DataFrame({"controller": g["controller"], "runs": g["runs"], "failed": g["failed_runs"],
-                           "sumo errors": g["error_runs"]})
-        for m in safety:
-            t1[m] = _pm(g, m)
-        lines += ["Safety", "", _md_table(t1), ""]
-        t2 = pd.DataFrame({"controller": g["controller"]})
-        for m in tracking:
-            t2[m] = _pm(g, m)
-        lines += ["Tracking", "", _md_table(t2), ""]
+        for table, names in tables.items():
+            t = pd.DataFrame({"controller": g["controller"]})
+            if table == "safety":
+                t = t.assign(runs=g["runs"], failed=g["failed_runs"], **{"sumo errors": g["error_runs"]})
+            for m in names:
+                t[m] = _pm(g, m)
+            lines += [table.capitalize(), "", _md_table(t), ""]
         p = plot_trajectories(res, scn, plots / f"traj_{_safe(scn)}.png")
         if p:
             lines += [f"![trajectories]({p.relative_to(d).as_posix()})", ""]

@@ -53,8 +53,7 @@ def bare_steps_per_s(scn: Scenario, steps: int, seed: int = 0) -> float:
 def cosim_steps_per_s(scn: Scenario, steps: int, controller: str, backend: str = "libsumo", seed: int = 0) -> float:
     """Steps per second of the full co-simulation loop with ``controller``."""
     ctrl = make_controller(controller, controller_context(scn))
-    world = World(scn, seed=seed, ego_by_sumo=ctrl.drives_in_sumo, backend=backend,
-                  range_finders=getattr(ctrl, "needs_range_finders", True))
+    world = World(scn, seed=seed, requirements=ctrl.requirements, backend=backend)
     try:
         snap = world.reset()
         ctrl.reset(seed)

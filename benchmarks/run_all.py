@@ -18,8 +18,8 @@ load average at the start and end is reported with the machine). Sections:
    torch.mm FLOP/s measured here).
 4. ``batch``: batch wall time with 1 and 2 workers (:mod:`benchmarks.batch_throughput`), and how a batch's
    cost grows with its number of runs and with the background traffic.
-5. ``profile``: where one co-simulation step's time goes (fusion, 30 vehicles): the World's and the runner's
-   loop replicated here with a timer around each part (checked to give the very same trace as the World).
+5. ``profile``: where one co-simulation step's time goes (fusion, 30 vehicles): the real World, each of its
+   named stages timed by its ``on_stage`` hook, and the runner's parts (controller, row, end checks).
 
 The CSV has one row per figure: section, item, value, unit, baseline (name), baseline_value, ratio, goal, met.
 """
@@ -506,18 +506,18 @@ def section_batch(res: Results, cfg: Settings) -> None:
 
 # --------------------------------------------------------------------------------------------- 5. profile
 PROFILE_PARTS = (
-    # (key, label, category)
+    # (key, label, category): the World's named stages (cosim.world.STAGES) and the runner's own parts
     ("controller", "controller (FusionController.act)", "controller"),
-    ("dynamics", "ego dynamics (sanitise + single-track step)", "ego dynamics"),
+    ("dynamics", "ego dynamics (single-track step)", "ego dynamics"),
     ("move", "moveToXY + setPreviousSpeed", "SUMO"),
     ("sumo_step", "SUMO step (simulationStep)", "SUMO"),
     ("events", "scripted events check", "Python overhead"),
     ("neighbours", "neighbour read (context subscription)", "SUMO"),
-    ("project", "track projection (project + delta_s)", "sensors"),
-    ("rays", "range finders (19 rays)", "sensors"),
+    ("projection", "track projection (project + delta_s)", "sensors"),
     ("contacts", "collision checks (check_contacts)", "collisions"),
+    ("rays", "range finders (19 rays)", "sensors"),
     ("sectors", "opponent sectors (36)", "sensors"),
-    ("sensors", "sensor assembly (TorcsSensors + nearby list)", "Python overhead"),
+    ("sensors", "sensor assembly (TorcsSensors + nearby lists)", "Python overhead"),
     ("monitor", "event monitor (monitor.update, SUMO collision list)", "collisions"),
     ("snapshot", "Snapshot build", "Python overhead"),
     ("row", "runner row building (_row)", "Python overhead"),
@@ -527,116 +527,51 @@ PROFILE_PARTS = (
 
 
 def profiled_run(steps: int, seed: int = 0, record: list | None = None) -> tuple[dict[str, float], float, list]:
-    """The runner's loop (World.step + _observe + the runner's row) with a timer around each part.
+    """The runner's loop around the real :class:`cosim.world.World`, its stages timed by the world's own hook.
 
-    Like the runner, the episode ends early when the ego is lost (off the road or backwards).
-
-    Same code as :class:`cosim.world.World` (ego driven by our dynamics, no GUI, no focus rays) and
-    :func:`cosim.runner.run_episode`, so it gives the same trace (checked by :func:`check_replica`).
-    Returns (seconds per part summed over the steps, wall seconds of the loop, the trace rows).
+    Like :func:`cosim.runner.run_episode`, the episode ends early when the ego is lost (off the road or
+    backwards); the controller, the row and the end checks are timed here. Returns (seconds per part summed
+    over the steps, wall seconds of the loop, the trace rows).
     """
     from agents.registry import make_controller
     from benchmarks.cosim_speed import bench_scenario
-    from cosim import dynamics
-    from cosim.collisions import Box, check_contacts
     from cosim.runner import BACKWARDS_S, LOST_TRACK_POS, _row, controller_context
-    from cosim.sensors import NEARBY_RANGE_M, SENSOR_RANGE_M, TorcsSensors, opponent_sectors
-    from cosim.world import MPS_TO_KMH, Snapshot, World, _sanitise
+    from cosim.world import STAGES, World
 
     scn = bench_scenario(PROFILE_VEHICLES, steps)
     ctrl = make_controller(CONTROLLER, controller_context(scn))
-    world = World(scn, seed=seed, range_finders=getattr(ctrl, "needs_range_finders", True))
-    assert not world.ego_by_sumo and not world.focus
     acc = dict.fromkeys((k for k, _, _ in PROFILE_PARTS), 0.0)
+    assert set(STAGES) <= set(acc), "a World stage without a profile label"
+    timing = False
+
+    def on_stage(stage: str, seconds: float) -> None:
+        if timing:
+            acc[stage] += seconds
+
+    world = World(scn, seed=seed, requirements=ctrl.requirements, on_stage=on_stage)
     pc = time.perf_counter
     rows: list[dict[str, object]] = []
     try:
         snap = world.reset()
         ctrl.reset(seed)
-        session, tr, params, dt, mon = world.session, world.track, world.params, world.dt, world.monitor
-        half_w = 0.5 * tr.width
+        timing = True
         backwards = 0.0
         t_start = pc()
         for _ in range(steps):
             t0 = pc()
             cmd = ctrl.act(snap.sensors)
+            acc["controller"] += pc() - t0
+            snap = world.step(cmd.steer, cmd.accel)
             t1 = pc()
-            # ---- World.step
-            steer, bad_s = _sanitise(cmd.steer)
-            accel, bad_a = _sanitise(cmd.accel)
-            assert world.state is not None
-            world.state = st = dynamics.step(params, world.state, steer, accel, dt)
-            t2 = pc()
-            session.move_ego(st.x, st.y, st.yaw, st.speed)
-            t3 = pc()
-            session.step()
-            t4 = pc()
-            fired = world._apply_events()
-            invalid = bad_s or bad_a
-            t5 = pc()
-            # ---- World._observe
-            nb = session.neighbours()
-            t6 = pc()
-            proj = tr.project(st.x, st.y, st.yaw, s_hint=world._s_prev)
-            world._progress += tr.delta_s(world._s_prev, proj.s)
-            world._s_prev = proj.s
-            track_pos = proj.e / half_w
-            t7 = pc()
-            if world.range_finders:
-                rays = tr.range_finders(st.x, st.y, st.yaw, world._angles, SENSOR_RANGE_M, s_hint=proj.s)
-            else:
-                rays = np.full(len(world._angles), np.nan)
-            t8 = pc()
-            c, s = math.cos(st.yaw), math.sin(st.yaw)
-            ego_box = Box(st.x, st.y, st.yaw, params.length, params.width)
-            contact = check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
-            t9 = pc()
-            opponents = opponent_sectors(st.x, st.y, st.yaw, nb.x, nb.y)
-            t10 = pc()
-            sensors = TorcsSensors(
-                angle=proj.heading_error, track_pos=track_pos, track=rays, opponents=opponents,
-                speed_x=st.vx * MPS_TO_KMH, speed_y=st.vy * MPS_TO_KMH, speed_z=0.0, rpm=st.rpm,
-                wheel_spin_vel=np.asarray(st.wheel_spin, dtype=float), gear=st.gear, focus=None,
-                dist_from_start=world._progress, valid=not invalid,
-                nearby=tuple(
-                    ((nb.x[i] - st.x) * c + (nb.y[i] - st.y) * s, (nb.y[i] - st.y) * c - (nb.x[i] - st.x) * s, g)
-                    for i, g in enumerate(contact.gaps)
-                    if g < NEARBY_RANGE_M
-                ),
-            )
-            t11 = pc()
-            sumo_partners = session.sumo_collisions() if contact.partners else []
-            t = session.time - world._t0
-            new_col, new_off = mon.update(t, contact, sumo_partners, track_pos)
-            t12 = pc()
-            world.snapshot = snap = Snapshot(
-                time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,
-                new_offroad=new_off, progress_m=world._progress, laps=world._progress / tr.length, steer=steer,
-                accel=accel, invalid_input=invalid, fired_events=fired,
-            )
-            t13 = pc()
-            # ---- runner
             rows.append(_row(snap, cmd.components))
-            t14 = pc()
+            t2 = pc()
             backwards = backwards + scn.step_length_s if math.cos(snap.sensors.angle) < 0 else 0.0
             lost = abs(snap.sensors.track_pos) > LOST_TRACK_POS or backwards >= BACKWARDS_S
-            t15 = pc()
-            acc["controller"] += t1 - t0
-            acc["dynamics"] += t2 - t1
-            acc["move"] += t3 - t2
-            acc["sumo_step"] += t4 - t3
-            acc["events"] += t5 - t4
-            acc["neighbours"] += t6 - t5
-            acc["project"] += t7 - t6
-            acc["rays"] += t8 - t7
-            acc["contacts"] += t9 - t8
-            acc["sectors"] += t10 - t9
-            acc["sensors"] += t11 - t10
-            acc["monitor"] += t12 - t11
-            acc["snapshot"] += t13 - t12
-            acc["row"] += t14 - t13
-            acc["runner"] += t15 - t14
+            t3 = pc()
+            acc["row"] += t2 - t1
+            acc["runner"] += t3 - t2
             if record is not None:
+                st = snap.ego
                 record.append((st.x, st.y, st.yaw, st.speed))
             if lost:
                 break
@@ -647,35 +582,6 @@ def profiled_run(steps: int, seed: int = 0, record: list | None = None) -> tuple
     finally:
         world.close()
     return acc, wall, rows
-
-
-def reference_rows(steps: int, seed: int = 0) -> list[dict[str, object]]:
-    """The trace of the unmodified World + runner row code, for the replica check."""
-    from agents.registry import make_controller
-    from benchmarks.cosim_speed import bench_scenario
-    from cosim.runner import _row, controller_context
-    from cosim.world import World
-
-    scn = bench_scenario(PROFILE_VEHICLES, steps)
-    ctrl = make_controller(CONTROLLER, controller_context(scn))
-    world = World(scn, seed=seed, range_finders=getattr(ctrl, "needs_range_finders", True))
-    rows = []
-    try:
-        snap = world.reset()
-        ctrl.reset(seed)
-        for _ in range(steps):
-            cmd = ctrl.act(snap.sensors)
-            snap = world.step(cmd.steer, cmd.accel)
-            rows.append(_row(snap, cmd.components))
-    finally:
-        world.close()
-    return rows
-
-
-def check_replica(steps: int = 300) -> bool:
-    ref = reference_rows(steps)
-    _, _, got = profiled_run(steps)
-    return pd.DataFrame(ref).equals(pd.DataFrame(got))
 
 
 def moved_ego_sumo_only(track_poses: list[tuple[float, float, float, float]], seed: int = 0) -> float:
@@ -706,8 +612,6 @@ def moved_ego_sumo_only(track_poses: list[tuple[float, float, float, float]], se
 def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> None:
     from benchmarks.cosim_speed import bare_steps_per_s, bench_scenario
 
-    ok = check_replica()
-    res.add("profile", "replicated loop gives the World's trace exactly (300 steps)", "yes" if ok else "NO")
     # episodes of at most 1000 steps (seeds 0, 1, ...): the fusion sometimes loses the road in long runs
     n_ep = max(1, math.ceil(cfg.profile_steps / 1000))
     ep_steps = math.ceil(cfg.profile_steps / n_ep)

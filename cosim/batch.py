@@ -45,6 +45,7 @@ from typing import Any
 
 import pandas as pd
 
+from agents.registry import ControllerSource, controller_source
 from cosim.metrics import SUMMARY_COLUMNS
 from cosim.runner import OutputError, check_writable
 
@@ -75,6 +76,7 @@ class Job:
     policy_path: str | None = None
     name: str = ""
     fault: str | None = None  # fault-injection hook, one of FAULTS (see the module docstring)
+    controller_source: ControllerSource | None = None  # imported by the worker so `controller` resolves there
 
     @property
     def scenario_name(self) -> str:
@@ -117,11 +119,13 @@ def make_jobs(
             scn = load_scenario(s)
             load_track(scn.track, scn.loop_edges)  # builds the net once here, not in every worker at once
             names[s] = scn.name
+    sources = {c: controller_source(c) for c in controllers}  # controllers registered outside the package
     jobs: list[Job] = []
     for s in scenarios:
         for c in controllers:
             for seed in seeds:
-                jobs.append(Job(s, c, int(seed), duration_s, policy_path, names.get(s, "")))
+                jobs.append(Job(s, c, int(seed), duration_s, policy_path, names.get(s, ""),
+                                controller_source=sources[c]))
     return dedupe(jobs)
 
 
@@ -202,6 +206,8 @@ def execute_job(job: Job, out_dir: Path | str | None) -> tuple[dict[str, object]
     if fault:
         _inject(fault)
     t0 = time.perf_counter()
+    if job.controller_source is not None:
+        job.controller_source.load()
     scn = load_scenario(job.scenario)
     t1 = time.perf_counter()
     res = run_episode(scn, job.controller, job.seed, duration_s=job.duration_s, policy_path=job.policy_path)

@@ -78,7 +78,7 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser("run", help="drive one episode and write trace.parquet and summary.parquet")
     p.add_argument("scenario", help="scenario name (sumo_scenarios/scenarios/NAME.toml) or a .toml path")
-    p.add_argument("--controller", default="fusion", help=f"one of: {', '.join(controller_names())}")
+    p.add_argument("--controller", default="fusion", help=f"one of: {', '.join(controller_names())}; or package.module:factory")
     p.add_argument("--seed", type=int, default=None, help="SUMO and traffic seed (default: the scenario's)")
     p.add_argument("--out", type=Path, default=None, help="output folder")
     p.add_argument("--duration", type=float, default=None, help="override the scenario's duration [s]")

@@ -13,14 +13,17 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
-from cosim.observation import observation_layout, observation_vector
+from agents.base import Requirements
+from cosim.observation import gym_torcs_sensors, observation_layout, observation_vector
 from cosim.scenario import Scenario, load_scenario
+from cosim.sensors import Sensor
 from cosim.tracks import load_track
 from cosim.world import Snapshot, World
 
@@ -45,6 +48,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         terminate_on_collision: bool = True,
         reuse_sumo: bool = True,
         render_mode: str | None = None,
+        sensors: Sequence[Sensor] | None = None,
     ) -> None:
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
         self.opponents, self.focus, self.random_start = opponents, focus, random_start
@@ -54,7 +58,9 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode {render_mode!r} not supported (only 'rgb_array')")
         self.render_mode = render_mode
-        self.layout = observation_layout(focus, opponents)
+        # the observation's sensors: ``sensors`` when given, else the authors' set (+ focus, + opponents)
+        self.sensors = tuple(sensors) if sensors is not None else gym_torcs_sensors(focus, opponents)
+        self.layout = observation_layout(self.sensors)
         self.observation_space = gym.spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(len(self.layout),), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         self.world: World | None = None
@@ -77,7 +83,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
                 self.world.close()
             if start != scn.ego.start_s_m:
                 scn = scn.with_overrides(ego={**scn.ego.model_dump(), "start_s_m": start})
-            self.world = World(scn, seed=sumo_seed, focus=self.focus)
+            self.world = World(scn, seed=sumo_seed, requirements=Requirements(sensors=self.sensors))
             self._snap = self.world.reset()
         return self._obs(self._snap), self._info(self._snap)
 
@@ -106,7 +112,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         return self._obs(snap), float(reward), terminated, truncated, info
 
     def _obs(self, snap: Snapshot) -> np.ndarray:
-        obs = observation_vector(snap.sensors, self.focus, self.opponents)
+        obs = observation_vector(snap.sensors, self.sensors)
         return np.clip(np.nan_to_num(obs, nan=0.0, posinf=OBS_BOUND, neginf=-OBS_BOUND), -OBS_BOUND, OBS_BOUND)
 
     @staticmethod

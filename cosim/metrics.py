@@ -1,11 +1,127 @@
-"""Episode metrics: one summary row from a per-step trace (lateral deviation, heading error, gaps, TTC...)."""
+"""Episode metrics, defined once: the registry the summary, the aggregates and the report all read.
+
+A :class:`Metric` says how one run gives its value (``of_trace``: from the per-step trace, a summary column
+of that name; or ``per_run``: from a run's summary row, e.g. collisions per km) and in which table of the
+report it appears (``report``: ``"safety"``, ``"tracking"`` or None). :func:`register_metric` adds one:
+
+* :func:`summarize` writes every metric with ``of_trace`` as a summary column;
+* :func:`cosim.results.aggregate` averages every metric with ``aggregate=True`` over seeds
+  (``<name>_mean``, ``<name>_ci95``);
+* :func:`analysis.report.write_report` shows every aggregated metric with a ``report`` table.
+
+A batch's workers compute the summaries: register a metric in a module they import (the module of your
+controller, or an entry point of the group ``cosim.metrics`` whose target registers it on import).
+"""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from importlib.metadata import entry_points
 
 import numpy as np
 import pandas as pd
+
+ENTRY_POINT_GROUP = "cosim.metrics"
+NO_TTC = 1e8  # the trace stores 1e9 where no vehicle closes in; min_ttc_s at or above this means "none"
+
+
+@dataclass(frozen=True)
+class Metric:
+    """One metric: its name, unit, how a run gives it, whether it is averaged over seeds and where it is shown.
+
+    ``of_trace(trace) -> float``: the run's value from its trace (an empty trace gives ``empty``); a summary
+    column. ``per_run(summary) -> Series``: the per-run value aggregated over seeds, from summary rows
+    (default: the summary column ``name``). ``report``: the report table it appears in.
+    """
+
+    name: str
+    description: str
+    of_trace: Callable[[pd.DataFrame], float] | None = None
+    per_run: Callable[[pd.DataFrame], pd.Series] | None = None
+    aggregate: bool = True
+    report: str | None = None
+    empty: float = float("nan")
+
+    def summary_value(self, trace: pd.DataFrame) -> float:
+        assert self.of_trace is not None
+        return self.of_trace(trace) if len(trace) else self.empty
+
+    def run_values(self, summary: pd.DataFrame) -> pd.Series:
+        if self.per_run is not None:
+            return self.per_run(summary)
+        return pd.to_numeric(summary[self.name], errors="coerce") if self.name in summary else \
+            pd.Series(np.nan, index=summary.index)
+
+
+_METRICS: dict[str, Metric] = {}
+
+
+def register_metric(metric: Metric) -> Metric:
+    """Add (or replace, by name) a metric; it then appears in summaries, aggregates and reports."""
+    _METRICS[metric.name] = metric
+    return metric
+
+
+_plugins_loaded = False
+
+
+def metrics() -> tuple[Metric, ...]:
+    """Every registered metric in registration order (entry points of ``cosim.metrics`` loaded first)."""
+    global _plugins_loaded
+    if not _plugins_loaded:
+        _plugins_loaded = True
+        for ep in entry_points(group=ENTRY_POINT_GROUP):
+            ep.load()
+    return tuple(_METRICS.values())
+
+
+def aggregated() -> tuple[Metric, ...]:
+    """The metrics averaged over seeds in the aggregates (``by_scenario``), in registration order."""
+    return tuple(m for m in metrics() if m.aggregate)
+
+
+def _num(col: str) -> Callable[[pd.DataFrame], pd.Series]:
+    return lambda s: pd.to_numeric(s[col], errors="coerce")
+
+
+def _abs_e(t: pd.DataFrame) -> np.ndarray:
+    return t["e"].abs().to_numpy()
+
+
+# ------------------------------------------------------------------------------------------------ the built-ins
+for _m in (
+    Metric("collisions_per_run", "collision events per run", per_run=_num("collisions"), report="safety"),
+    Metric("collisions_per_km", "collision events per km driven",
+           per_run=lambda s: (_num("collisions")(s) / (_num("distance_m")(s) / 1000.0)).where(
+               _num("distance_m")(s) > 0), report="safety"),
+    Metric("collision_share", "share of runs with a collision",
+           per_run=lambda s: (_num("collisions")(s) > 0).astype(float).where(_num("collisions")(s).notna()),
+           report="safety"),
+    Metric("offroad_per_run", "off-road events per run", per_run=_num("offroad_events"), report="safety"),
+    Metric("lat_dev_mean_m", "mean |lateral deviation| e [m]", lambda t: float(_abs_e(t).mean()), report="tracking"),
+    Metric("lat_dev_rms_m", "RMS lateral deviation [m]",
+           lambda t: float(math.sqrt(float((_abs_e(t) * _abs_e(t)).mean()))), report="tracking"),
+    Metric("lat_dev_max_m", "max |lateral deviation| [m]", lambda t: float(_abs_e(t).max()), report="tracking"),
+    Metric("heading_err_mean_rad", "mean |heading error| [rad]",
+           lambda t: float(t["heading_error"].abs().mean()), report="tracking"),
+    Metric("speed_mean_mps", "mean speed [m/s]", lambda t: float(t["speed"].mean()), report="tracking"),
+    Metric("distance_m", "distance along the track [m]", lambda t: float(t["progress_m"].iloc[-1]), aggregate=False),
+    Metric("laps", "laps driven", lambda t: float(t["laps"].iloc[-1]), aggregate=False),
+    Metric("min_gap_m", "smallest body-to-body gap [m]", lambda t: float(t["nearest_gap_m"].min()),
+           per_run=lambda s: _num("min_gap_m")(s).where(np.isfinite(_num("min_gap_m")(s))
+                                                       & (_num("min_gap_m")(s) < NO_TTC)), report="safety"),
+    Metric("min_ttc_s", "smallest time-to-collision [s] (runs where a vehicle closed in)",
+           lambda t: float(t["ttc_s"].min()), per_run=lambda s: _num("min_ttc_s")(s).where(_num("min_ttc_s")(s) < NO_TTC),
+           report="safety"),
+    Metric("steps", "steps run", lambda t: len(t), aggregate=False, empty=0),
+    Metric("sim_time_s", "simulated time [s]", lambda t: float(t["time"].iloc[-1] - t["time"].iloc[0]),
+           aggregate=False),
+    Metric("invalid_inputs", "steps with a non-finite command or input", lambda t: int(t["invalid_input"].sum()),
+           aggregate=False, empty=0),
+):
+    register_metric(_m)
 
 SUMMARY_COLUMNS: tuple[str, ...] = (
     "scenario", "controller", "seed", "status", "collisions", "offroad_events",
@@ -13,6 +129,7 @@ SUMMARY_COLUMNS: tuple[str, ...] = (
     "distance_m", "laps", "min_gap_m", "min_ttc_s", "steps", "sim_time_s", "wall_time_s",
     "sumo_collision_reports", "invalid_inputs", "error",
 )
+"""The built-in summary columns, in order (registered metrics of your own follow them)."""
 
 
 def component_shares(trace: pd.DataFrame) -> dict[str, float]:
@@ -48,30 +165,15 @@ def summarize(
     sumo_collision_reports: int = 0,
     error: str = "",
 ) -> dict[str, object]:
-    """One summary row (the columns of :data:`SUMMARY_COLUMNS` plus fusion shares when present)."""
-    n = len(trace)
-    if n:
-        e = trace["e"].abs().to_numpy()
-        lat_mean, lat_rms, lat_max = float(e.mean()), float(math.sqrt(float((e * e).mean()))), float(e.max())
-        head = float(trace["heading_error"].abs().mean())
-        speed = float(trace["speed"].mean())
-        dist = float(trace["progress_m"].iloc[-1])
-        laps = float(trace["laps"].iloc[-1])
-        min_gap = float(trace["nearest_gap_m"].min())
-        min_ttc = float(trace["ttc_s"].min())
-        sim_time = float(trace["time"].iloc[-1] - trace["time"].iloc[0])
-        invalid = int(trace["invalid_input"].sum())
-    else:
-        lat_mean = lat_rms = lat_max = head = speed = dist = laps = min_gap = min_ttc = sim_time = float("nan")
-        invalid = 0
-    row: dict[str, object] = {
+    """One summary row: the run's identity and counts, then every registered metric with ``of_trace``
+    (:data:`SUMMARY_COLUMNS` first), then the fusion shares when present."""
+    values = {m.name: m.summary_value(trace) for m in metrics() if m.of_trace is not None}
+    given: dict[str, object] = {
         "scenario": scenario, "controller": controller, "seed": int(seed), "status": status,
-        "collisions": int(collisions), "offroad_events": int(offroad_events),
-        "lat_dev_mean_m": lat_mean, "lat_dev_rms_m": lat_rms, "lat_dev_max_m": lat_max,
-        "heading_err_mean_rad": head, "speed_mean_mps": speed, "distance_m": dist, "laps": laps,
-        "min_gap_m": min_gap, "min_ttc_s": min_ttc, "steps": int(n), "sim_time_s": sim_time,
-        "wall_time_s": float(wall_time_s), "sumo_collision_reports": int(sumo_collision_reports),
-        "invalid_inputs": invalid, "error": error,
+        "collisions": int(collisions), "offroad_events": int(offroad_events), "wall_time_s": float(wall_time_s),
+        "sumo_collision_reports": int(sumo_collision_reports), "error": error,
     }
+    row: dict[str, object] = {c: given[c] if c in given else values.pop(c) for c in SUMMARY_COLUMNS}
+    row.update(values)
     row.update(component_shares(trace))
     return row

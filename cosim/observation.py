@@ -1,30 +1,42 @@
-"""The policy's observation vector: TORCS sensors laid out and normalised as gym_torcs does.
+"""The policy's observation vector: a list of sensors, each laid out and normalised as gym_torcs does.
 
 gym_torcs scales: angle / pi, track / 200, trackPos as is, speedX/Y/Z / 300, wheelSpinVel / 100,
-rpm / 10000, focus / 200, opponents / 200. The layout (names in order) travels with every checkpoint so that
-a policy never silently meets a different observation.
+rpm / 10000, focus / 200, opponents / 200. The observation is the concatenation of each sensor's
+``encode`` (see :class:`cosim.sensors.Sensor`), and its layout (entry names in order) the concatenation of
+their ``layout``. The layout travels with every checkpoint so that a policy never silently meets a
+different observation; :func:`sensors_for_layout` turns a stored layout back into its sensors.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
-from cosim.sensors import FOCUS_ANGLES_DEG, N_SECTORS, TRACK_ANGLES_DEG, TorcsSensors
-
-BASE_LAYOUT: tuple[str, ...] = (
-    "angle",
-    *(f"track_{i}" for i in range(len(TRACK_ANGLES_DEG))),
-    "trackPos",
-    "speedX",
-    "speedY",
-    "speedZ",
-    *(f"wheelSpinVel_{i}" for i in range(4)),
-    "rpm",
+from cosim.sensors import (
+    ANGLE,
+    FOCUS,
+    OPPONENTS,
+    RANGE_FINDERS,
+    RPM,
+    SPEED,
+    TRACK_POS,
+    WHEEL_SPIN,
+    Sensor,
+    TorcsSensors,
 )
-FOCUS_LAYOUT: tuple[str, ...] = tuple(f"focus_{i}" for i in range(len(FOCUS_ANGLES_DEG)))
-OPPONENT_LAYOUT: tuple[str, ...] = tuple(f"opponents_{i}" for i in range(N_SECTORS))
+
+BASE_SENSORS: tuple[Sensor, ...] = (ANGLE, RANGE_FINDERS, TRACK_POS, SPEED, WHEEL_SPIN, RPM)
+"""The authors' observation without focus and opponents (29 entries): what the shipped policy reads."""
+KNOWN_SENSORS: tuple[Sensor, ...] = (*BASE_SENSORS, FOCUS, OPPONENTS)
+
+
+
+def gym_torcs_sensors(focus: bool = False, opponents: bool = False) -> tuple[Sensor, ...]:
+    """The authors' sensor list: the base sensors, then the 5 focus rays and the 36 opponent sectors if asked."""
+    return (*BASE_SENSORS, *((FOCUS,) if focus else ()), *((OPPONENTS,) if opponents else ()))
+
 
 SCALES: dict[str, float] = {
     "angle": math.pi,
@@ -38,36 +50,33 @@ SCALES: dict[str, float] = {
 }
 
 
-def observation_layout(focus: bool = False, opponents: bool = False) -> tuple[str, ...]:
-    """Names of the observation entries, in order (29 by default; +5 focus; +36 opponents)."""
-    return BASE_LAYOUT + (FOCUS_LAYOUT if focus else ()) + (OPPONENT_LAYOUT if opponents else ())
+def observation_layout(sensors: Sequence[Sensor] = BASE_SENSORS) -> tuple[str, ...]:
+    """Names of the observation entries of ``sensors``, in order (29 for the base sensors)."""
+    return tuple(name for s in sensors for name in s.layout)
 
 
-def observation_vector(s: TorcsSensors, focus: bool = False, opponents: bool = False) -> np.ndarray:
-    """The normalised observation (float32) for ``observation_layout(focus, opponents)``."""
-    parts = [
-        np.array([s.angle / SCALES["angle"]]),
-        s.track / SCALES["track"],
-        np.array([s.track_pos, s.speed_x / 300.0, s.speed_y / 300.0, s.speed_z / 300.0]),
-        s.wheel_spin_vel / SCALES["wheelSpinVel"],
-        np.array([s.rpm / SCALES["rpm"]]),
-    ]
-    if focus:
-        f = s.focus if s.focus is not None else np.full(len(FOCUS_ANGLES_DEG), -1.0)
-        parts.append(f / SCALES["focus"])
-    if opponents:
-        parts.append(s.opponents / SCALES["opponents"])
-    return np.concatenate(parts).astype(np.float32)
+def observation_vector(s: TorcsSensors, sensors: Sequence[Sensor] = BASE_SENSORS) -> np.ndarray:
+    """The normalised observation (float32) for ``observation_layout(sensors)``."""
+    return np.concatenate([sensor.encode(s) for sensor in sensors]).astype(np.float32)
 
 
-def layout_flags(layout: tuple[str, ...]) -> tuple[bool, bool]:
-    """(focus, opponents) of a known layout; ValueError naming the first entry that differs otherwise."""
-    focus, opponents = "focus_0" in layout, "opponents_0" in layout
-    expected = observation_layout(focus, opponents)
-    if tuple(layout) != expected:
-        diff = next((f"{a!r} != {b!r}" for a, b in zip(layout, expected, strict=False) if a != b), "length")
-        raise ValueError(f"unknown observation layout ({len(layout)} entries; first difference: {diff})")
-    return focus, opponents
+def sensors_for_layout(layout: Sequence[str], extra: Sequence[Sensor] = ()) -> tuple[Sensor, ...]:
+    """The sensors whose layouts, concatenated, give ``layout`` (built-in ones and ``extra``).
+
+    ValueError naming the first entry no known sensor starts with.
+    """
+    known = (*extra, *KNOWN_SENSORS)
+    layout = tuple(layout)
+    out: list[Sensor] = []
+    i = 0
+    while i < len(layout):
+        match = next((k for k in known if k.layout and layout[i : i + len(k.layout)] == k.layout), None)
+        if match is None:
+            raise ValueError(f"unknown observation layout ({len(layout)} entries; entry {i} {layout[i]!r} "
+                             "starts no known sensor's layout)")
+        out.append(match)
+        i += len(match.layout)
+    return tuple(out)
 
 
 def normalisation() -> dict[str, float]:

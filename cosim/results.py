@@ -6,7 +6,7 @@
     tr = r.trace("paper_c_close_opponent", "fusion", 0)
 
 Aggregates are over seeds, per (scenario, controller), over the runs that finished (status other than
-``failed``). Each metric has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
+``failed``). Each aggregated metric of the registry (:mod:`cosim.metrics`) has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
 interval of the mean from Student's t distribution (``scipy.stats.t``, n-1 degrees of freedom, the sample
 standard deviation); NaN with fewer than two runs. The share of runs with a collision uses the same t
 interval on the 0/1 indicator (for small n a Wilson interval would be tighter near 0 and 1).
@@ -21,14 +21,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-NO_TTC = 1e8  # the trace stores 1e9 where no vehicle closes in; min_ttc_s at or above this means "none"
-
-# name in by_scenario -> how it is computed from one summary row
-METRICS: tuple[str, ...] = (
-    "collisions_per_run", "collisions_per_km", "collision_share", "offroad_per_run",
-    "lat_dev_mean_m", "lat_dev_rms_m", "lat_dev_max_m", "heading_err_mean_rad", "speed_mean_mps",
-    "min_gap_m", "min_ttc_s",
-)
+from cosim.metrics import aggregated
 
 
 def _t_quantile(n: int) -> float:
@@ -54,25 +47,8 @@ def mean_ci95(values: pd.Series | np.ndarray) -> tuple[float, float, int]:
 
 
 def per_run_metrics(summary: pd.DataFrame) -> pd.DataFrame:
-    """The per-run values that are aggregated (one row per summary row)."""
-    s = summary
-    coll = pd.to_numeric(s["collisions"], errors="coerce")
-    km = pd.to_numeric(s["distance_m"], errors="coerce") / 1000.0
-    ttc = pd.to_numeric(s["min_ttc_s"], errors="coerce")
-    gap = pd.to_numeric(s["min_gap_m"], errors="coerce")
-    return pd.DataFrame({
-        "collisions_per_run": coll,
-        "collisions_per_km": (coll / km).where(km > 0),
-        "collision_share": (coll > 0).astype(float).where(coll.notna()),
-        "offroad_per_run": pd.to_numeric(s["offroad_events"], errors="coerce"),
-        "lat_dev_mean_m": pd.to_numeric(s["lat_dev_mean_m"], errors="coerce"),
-        "lat_dev_rms_m": pd.to_numeric(s["lat_dev_rms_m"], errors="coerce"),
-        "lat_dev_max_m": pd.to_numeric(s["lat_dev_max_m"], errors="coerce"),
-        "heading_err_mean_rad": pd.to_numeric(s["heading_err_mean_rad"], errors="coerce"),
-        "speed_mean_mps": pd.to_numeric(s["speed_mean_mps"], errors="coerce"),
-        "min_gap_m": gap.where(np.isfinite(gap) & (gap < NO_TTC)),
-        "min_ttc_s": ttc.where(ttc < NO_TTC),
-    }, index=s.index)
+    """The per-run values that are aggregated (one row per summary row, a column per aggregated metric)."""
+    return pd.DataFrame({m.name: m.run_values(summary) for m in aggregated()}, index=summary.index)
 
 
 def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
@@ -81,8 +57,9 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     ``min_gap_m`` and ``min_ttc_s`` are averaged over the runs where they are defined (a run that never had
     a vehicle closing in has no TTC); ``*_n`` columns are not kept, except ``min_ttc_s_runs``.
     """
+    names = [m.name for m in aggregated()]  # the metrics registry (cosim.metrics)
     cols = ["scenario", "controller", "runs", "failed_runs", "error_runs", "seeds"]
-    for m in METRICS:
+    for m in names:
         cols += [f"{m}_mean", f"{m}_ci95"]
     cols.append("min_ttc_s_runs")
     if summary is None or len(summary) == 0:
@@ -96,7 +73,7 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
             "scenario": scn, "controller": ctrl, "runs": len(g), "failed_runs": int((~done).sum()),
             "error_runs": int((g["status"] == "error").sum()), "seeds": int(g["seed"].nunique()),
         }
-        for m in METRICS:
+        for m in names:
             mean, ci, n = mean_ci95(pr[m])
             row[f"{m}_mean"], row[f"{m}_ci95"] = mean, ci
             if m == "min_ttc_s":

@@ -81,10 +81,10 @@ def write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
 
 
 def controller_context(scn: Scenario, policy_path: str | None = None) -> ControllerContext:
-    """What a controller is told of the scenario: the track's speed limit and the cruise speed [m/s]."""
+    """What a controller is told of the scenario: the track, its speed limit and the cruise speed [m/s]."""
     tr = load_track(scn.track, scn.loop_edges)
     target = scn.ego.target_speed_mps or 0.8 * tr.speed_limit
-    return ControllerContext(tr.speed_limit, target, scn.step_length_s, policy_path)
+    return ControllerContext(tr.speed_limit, target, scn.step_length_s, policy_path, tr)
 
 
 def run_episode(
@@ -111,10 +111,7 @@ def run_episode(
         scn = scn.with_overrides(duration_s=duration_s)
     t0 = time.perf_counter()
     ctrl = make_controller(controller, controller_context(scn, policy_path))
-    world = World(
-        scn, seed=seed, ego_by_sumo=ctrl.drives_in_sumo, backend=backend, gui=gui,
-        range_finders=getattr(ctrl, "needs_range_finders", True),
-    )
+    world = World(scn, seed=seed, requirements=ctrl.requirements, backend=backend, gui=gui)
     ctrl.reset(seed)
     rows: list[dict[str, object]] = []
     status, error = "ok", ""

@@ -11,15 +11,31 @@ Conventions (TORCS's, kept on purpose):
   sector 9); the reading is the smallest centre-to-centre distance, 200 m where there is none.
 * ``speed_x`` / ``speed_y`` [km/h]: body-frame longitudinal / lateral (+left) speed.
 * ``rpm`` [1/min], ``wheel_spin_vel`` [rad/s] in TORCS order (front-left, front-right, rear-left, rear-right).
+
+Sensors are objects of one small protocol, :class:`Sensor`: a name, the observation entries it contributes
+(``layout``), ``measure(frame)`` (its raw reading from what the world knows at one step, a :class:`Frame`)
+and ``encode(sensors)`` (its normalised observation entries). A controller lists the sensors it needs in its
+``requirements`` (:class:`agents.base.Requirements`); the world measures exactly those, and a policy's
+observation is the concatenation of its sensors' encodings (:mod:`cosim.observation`). The built-in ones:
+the always-present fields (:data:`ANGLE`, :data:`TRACK_POS`, :data:`SPEED`, :data:`WHEEL_SPIN`, :data:`RPM`,
+:data:`OPPONENTS`), and the ray sensors measured on request (:data:`RANGE_FINDERS`, :data:`FOCUS`). A sensor of
+your own stores its reading in ``TorcsSensors.readings[name]``.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from cosim.collisions import Contact
+    from cosim.dynamics import VehicleState
+    from cosim.geometry import Projection, Track
+    from cosim.session import Neighbours
 
 TRACK_ANGLES_DEG: tuple[float, ...] = (
     -90, -75, -60, -45, -30, -20, -15, -10, -5, 0, 5, 10, 15, 20, 30, 45, 60, 75, 90,
@@ -52,6 +68,91 @@ class TorcsSensors:
     nearby: tuple[tuple[float, float, float], ...] = ()
     """Vehicles within ``NEARBY_RANGE_M`` (body-to-body gap): (x forward [m], y left [m], gap [m]) of each
     centre in the ego's body frame. Not a TORCS sensor: the exact-geometry APF reads it."""
+    track_s_m: float = 0.0
+    """Arc length of the ego's projection on the loop [m] (0 at the loop's start)."""
+    nearby_velocity: tuple[tuple[float, float], ...] = ()
+    """For each row of ``nearby``, that vehicle's velocity relative to the ego in the ego's body frame:
+    (vx forward, vy left) [m/s]."""
+    readings: Mapping[str, np.ndarray] = field(default_factory=dict)
+    """The raw reading of every requested sensor that is not one of the fields above, by sensor name."""
+
+
+@dataclass(frozen=True, slots=True)
+class Frame:
+    """What a sensor sees at one step: the ego's state, its projection on the track, the neighbours."""
+
+    time: float
+    state: VehicleState
+    proj: Projection
+    track: Track
+    neighbours: Neighbours
+    contact: Contact
+
+
+@runtime_checkable
+class Sensor(Protocol):
+    """One sensor: its name, its observation entries, how the world measures it and how a policy sees it."""
+
+    @property
+    def name(self) -> str:
+        """Its key in ``TorcsSensors.readings`` (unique among a controller's sensors)."""
+        ...
+
+    @property
+    def layout(self) -> tuple[str, ...]:
+        """Its observation entry names, in order."""
+        ...
+
+    def measure(self, frame: Frame) -> np.ndarray:
+        """The raw reading at this step (units in the sensor's docstring)."""
+        ...
+
+    def encode(self, s: TorcsSensors) -> np.ndarray:
+        """The normalised observation entries, ``len(layout)`` of them (gym_torcs's scales)."""
+        ...
+
+
+@dataclass(frozen=True)
+class FieldSensor:
+    """A reading every step has (a field of :class:`TorcsSensors`); ``scale`` normalises it for a policy."""
+
+    name: str
+    layout: tuple[str, ...]
+    read: Callable[[TorcsSensors], np.ndarray | float]
+    scale: float
+    from_frame: Callable[[Frame], np.ndarray]
+
+    def measure(self, frame: Frame) -> np.ndarray:
+        return self.from_frame(frame)
+
+    def encode(self, s: TorcsSensors) -> np.ndarray:
+        return np.atleast_1d(np.asarray(self.read(s), dtype=float)) / self.scale
+
+
+@dataclass(frozen=True)
+class RaySensor:
+    """Range finders [m] at ``angles_deg`` clockwise from the car's heading, up to ``SENSOR_RANGE_M``.
+
+    Costly (one ray cast each), so measured only when a controller asks for it; NaN entries when not.
+    """
+
+    name: str
+    prefix: str
+    angles_deg: tuple[float, ...]
+
+    @property
+    def layout(self) -> tuple[str, ...]:
+        return tuple(f"{self.prefix}_{i}" for i in range(len(self.angles_deg)))
+
+    def measure(self, frame: Frame) -> np.ndarray:
+        st = frame.state
+        return frame.track.range_finders(st.x, st.y, st.yaw, self.angles_deg, SENSOR_RANGE_M, s_hint=frame.proj.s)
+
+    def encode(self, s: TorcsSensors) -> np.ndarray:
+        r = s.track if self.name == "track" else s.focus if self.name == "focus" else s.readings.get(self.name)
+        if r is None:  # not measured: NaN, which a policy flags as an invalid observation
+            return np.full(len(self.angles_deg), np.nan)
+        return np.asarray(r, dtype=float) / SENSOR_RANGE_M
 
 
 def empty_opponents() -> np.ndarray:
@@ -94,3 +195,33 @@ def opponent_sectors(
         if d < out[i]:
             out[i] = d
     return np.array(out)
+
+
+def _speeds(f: Frame) -> np.ndarray:
+    return np.array([f.state.vx * 3.6, f.state.vy * 3.6, 0.0])
+
+
+ANGLE = FieldSensor("angle", ("angle",), lambda s: s.angle, math.pi, lambda f: np.array([f.proj.heading_error]))
+"""``angle`` [rad], track heading minus car yaw; scaled by 1/pi."""
+TRACK_POS = FieldSensor("trackPos", ("trackPos",), lambda s: s.track_pos, 1.0,
+                        lambda f: np.array([f.proj.e / (0.5 * f.track.width)]))
+"""``trackPos`` [-], lateral offset / half width."""
+SPEED = FieldSensor("speed", ("speedX", "speedY", "speedZ"), lambda s: np.array([s.speed_x, s.speed_y, s.speed_z]),
+                    300.0, _speeds)
+"""Body-frame speeds [km/h]; scaled by 1/300."""
+WHEEL_SPIN = FieldSensor("wheelSpinVel", tuple(f"wheelSpinVel_{i}" for i in range(4)), lambda s: s.wheel_spin_vel,
+                         100.0, lambda f: np.asarray(f.state.wheel_spin, dtype=float))
+"""Wheel spin velocities [rad/s], TORCS order; scaled by 1/100."""
+RPM = FieldSensor("rpm", ("rpm",), lambda s: s.rpm, 10000.0, lambda f: np.array([f.state.rpm]))
+"""Engine speed [1/min]; scaled by 1/10000."""
+OPPONENTS = FieldSensor(
+    "opponents", tuple(f"opponents_{i}" for i in range(N_SECTORS)), lambda s: s.opponents, SENSOR_RANGE_M,
+    lambda f: opponent_sectors(f.state.x, f.state.y, f.state.yaw, f.neighbours.x, f.neighbours.y),
+)
+"""TORCS's 36 opponent sectors [m] (see :func:`opponent_sectors`); scaled by 1/200. Always measured (the APF)."""
+RANGE_FINDERS = RaySensor("track", "track", TRACK_ANGLES_DEG)
+"""The 19 track range finders [m]."""
+FOCUS = RaySensor("focus", "focus", FOCUS_ANGLES_DEG)
+"""The 5 focus rays [m] at -2..2 deg."""
+FIELD_SENSORS: tuple[FieldSensor, ...] = (ANGLE, TRACK_POS, SPEED, WHEEL_SPIN, RPM, OPPONENTS)
+"""The readings every step has, whatever a controller requests."""

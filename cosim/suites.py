@@ -106,12 +106,13 @@ def parse_names(spec: str, *, source: str = "--controllers", field: str = "contr
 
 
 def check_controllers(names: Iterable[str], *, source: str, field: str = "controllers") -> None:
-    from agents.registry import controller_names
+    from agents.registry import UnknownController, resolve
 
-    known = controller_names()
     for i, name in enumerate(names):
-        if name not in known:
-            raise SuiteError(source, f"{field}[{i}]", f"unknown controller {name!r}; known: {', '.join(known)}")
+        try:
+            resolve(name)  # a registered name, an entry point or package.module:factory
+        except UnknownController as exc:
+            raise SuiteError(source, f"{field}[{i}]", str(exc)) from None
 
 
 def check_scenarios(names: Iterable[str], *, source: str, field: str = "scenarios") -> None:

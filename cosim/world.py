@@ -6,30 +6,39 @@ Knows nothing of RL. Each :meth:`World.step` takes a steering and an acceleratio
 1. commands sanitised (NaN/inf -> 0, flagged ``invalid_input``) and clipped to [-1, 1];
 2. the ego's single-track model integrated over the step (skipped when SUMO drives the ego);
 3. the ego placed in SUMO with moveToXY so SUMO drivers see it; SUMO steps;
-4. neighbours read from the context subscription; ego projected on the track;
-5. TORCS sensors, contacts (oriented rectangles), collision / off-road events;
-6. scripted events whose trigger (time or gap) is reached are applied for the next step.
+4. scripted events whose trigger (time or gap) is reached are applied for the next step;
+5. the observation, in named stages (:data:`STAGES`): neighbours read from the context subscription, the ego
+   projected on the track, contacts (oriented rectangles), the ray sensors, the opponent sectors, the
+   other requested sensors, the collision / off-road monitor, the snapshot.
+
+What is measured follows the controller's :class:`agents.base.Requirements` (its sensors; whether SUMO
+drives the ego). ``on_stage(name, seconds)``, when given, is called after every stage (a profiler's hook).
 """
 
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, cast
 
 import numpy as np
 
+from agents.base import DEFAULT_REQUIREMENTS, Requirements
 from cosim import dynamics
 from cosim.collisions import Box, Contact, EventMonitor, check_contacts
 from cosim.geometry import Projection, Track
 from cosim.scenario import Scenario, check_against_track
 from cosim.sensors import (
-    FOCUS_ANGLES_DEG,
     NEARBY_RANGE_M,
-    SENSOR_RANGE_M,
-    TRACK_ANGLES_DEG,
+    OPPONENTS,
+    RANGE_FINDERS,
+    FieldSensor,
+    Frame,
+    RaySensor,
+    Sensor,
     TorcsSensors,
-    opponent_sectors,
 )
 from cosim.session import EGO_ID, Neighbours, SumoSession
 from cosim.tracks import load_track
@@ -61,6 +70,31 @@ class Snapshot:
         return abs(self.sensors.track_pos) > 1.0
 
 
+STAGES: tuple[str, ...] = (
+    "dynamics", "move", "sumo_step", "events",  # World.step before the observation
+    "neighbours", "projection", "contacts", "rays", "sectors", "sensors", "monitor", "snapshot",  # _observe
+)
+"""The named stages of one world step, in order; ``on_stage`` receives each name with its seconds."""
+
+StageHook = Callable[[str, float], None]
+
+
+class _Clock:
+    """Times consecutive stages for ``hook``; does nothing without one."""
+
+    __slots__ = ("hook", "last")
+
+    def __init__(self, hook: StageHook | None) -> None:
+        self.hook = hook
+        self.last = time.perf_counter() if hook is not None else 0.0
+
+    def lap(self, stage: str) -> None:
+        if self.hook is not None:
+            now = time.perf_counter()
+            self.hook(stage, now - self.last)
+            self.last = now
+
+
 def _sanitise(cmd: float) -> tuple[float, bool]:
     if not math.isfinite(cmd):
         return 0.0, True
@@ -70,35 +104,38 @@ def _sanitise(cmd: float) -> tuple[float, bool]:
 class World:
     """One scenario's co-simulation.
 
-    ``ego_by_sumo``: SUMO's driver moves the ego (the ``sumo`` controller); ``range_finders=False`` skips the
-    19 track rays (NaN in the sensors) for controllers that never read them; ``focus`` adds the 5 focus rays.
+    ``requirements`` (default: the 19 range finders, our dynamics drive the ego) is what the controller
+    needs (see :class:`agents.base.Requirements`): SUMO drives the ego when ``sumo_drives``; the ray sensors
+    listed are measured (the range finders read NaN when not listed); any other sensor listed is measured
+    into ``TorcsSensors.readings``. ``on_stage``: a timing hook, see :data:`STAGES`.
     """
 
     def __init__(
         self,
         scenario: Scenario,
         seed: int | None = None,
-        ego_by_sumo: bool = False,
+        requirements: Requirements = DEFAULT_REQUIREMENTS,
         backend: str = "libsumo",
         gui: bool = False,
-        focus: bool = False,
-        range_finders: bool = True,
+        on_stage: StageHook | None = None,
     ) -> None:
         self.scenario = scenario
         self.seed = scenario.seed if seed is None else seed
         self.track: Track = load_track(scenario.track, scenario.loop_edges)
         self.params = dynamics.VehicleParams(**cast("dict[str, Any]", scenario.ego.vehicle))
         check_against_track(scenario, self.track, self.params.length, self.params.width)
-        self.ego_by_sumo = ego_by_sumo
-        self.focus = focus
-        self.range_finders = range_finders
+        self.requirements = requirements
+        self.ego_by_sumo = requirements.sumo_drives
+        self.on_stage = on_stage
         self.dt = scenario.step_length_s
         self.session = SumoSession(
             scenario, self.track, self.seed, self.params.length, self.params.width,
-            ego_by_sumo=ego_by_sumo, backend=backend, gui=gui,
+            ego_by_sumo=self.ego_by_sumo, backend=backend, gui=gui,
         )
-        self._angles = TRACK_ANGLES_DEG
-        self._focus_angles = FOCUS_ANGLES_DEG
+        wanted: list[Sensor] = list(requirements.sensors)
+        self._rays: tuple[RaySensor, ...] = tuple(x for x in wanted if isinstance(x, RaySensor))
+        self._others: tuple[Sensor, ...] = tuple(x for x in wanted if not isinstance(x, RaySensor | FieldSensor))
+        self._no_track = np.full(len(RANGE_FINDERS.angles_deg), np.nan)
         self.monitor = EventMonitor()
         self.state: dynamics.VehicleState | None = None
         self.snapshot: Snapshot | None = None
@@ -144,22 +181,26 @@ class World:
             self.session.move_ego(self.state.x, self.state.y, self.state.yaw, self.state.speed)
         self.session.step()
         self._t0 = self.session.time  # episode time is 0 at the first snapshot
-        self.snapshot = self._observe(0.0, 0.0, False, ())
+        self.snapshot = self._observe(0.0, 0.0, False, (), _Clock(self.on_stage))
         return self.snapshot
 
     def step(self, steer: float, accel: float) -> Snapshot:
         """Advance one step with the ego's commands in [-1, 1] (ignored when SUMO drives the ego)."""
         if self.state is None:
             raise RuntimeError("World.step() before reset()")
+        clock = _Clock(self.on_stage)
         steer, bad_s = _sanitise(steer)
         accel, bad_a = _sanitise(accel)
         if not self.ego_by_sumo:
-            self.state = dynamics.step(self.params, self.state, steer, accel, self.dt)
-            st = self.state
+            self.state = st = dynamics.step(self.params, self.state, steer, accel, self.dt)
+            clock.lap("dynamics")
             self.session.move_ego(st.x, st.y, st.yaw, st.speed)
+            clock.lap("move")
         self.session.step()
+        clock.lap("sumo_step")
         fired = self._apply_events()
-        self.snapshot = self._observe(steer, accel, bad_s or bad_a, fired)
+        clock.lap("events")
+        self.snapshot = self._observe(steer, accel, bad_s or bad_a, fired, clock)
         return self.snapshot
 
     def close(self) -> None:
@@ -167,70 +208,82 @@ class World:
         self.monitor.finish()
         self.session.close()
 
-    # ------------------------------------------------------------------------------------------------
-    def _observe(self, steer: float, accel: float, invalid: bool, fired: tuple[str, ...]) -> Snapshot:
+    # ------------------------------------------------------------------------------------------------ stages
+    def _observe(self, steer: float, accel: float, invalid: bool, fired: tuple[str, ...], clock: _Clock) -> Snapshot:
         assert self.state is not None
         if self.ego_by_sumo:
             x, y, yaw, v = self.session.ego_pose()
             self.state = dynamics.initial_state(self.params, x, y, yaw, v)
         st = self.state
         nb = self.session.neighbours()
-        tr = self.track
-        proj = tr.project(st.x, st.y, st.yaw, s_hint=self._s_prev)
-        self._progress += tr.delta_s(self._s_prev, proj.s)
-        self._s_prev = proj.s
-        half_w = 0.5 * tr.width
-        track_pos = proj.e / half_w
-        if self.range_finders:
-            rays = tr.range_finders(st.x, st.y, st.yaw, self._angles, SENSOR_RANGE_M, s_hint=proj.s)
-        else:
-            rays = np.full(len(self._angles), np.nan)  # not computed: the controller does not read them
-        focus = (
-            tr.range_finders(st.x, st.y, st.yaw, self._focus_angles, SENSOR_RANGE_M, s_hint=proj.s)
-            if self.focus
-            else None
+        clock.lap("neighbours")
+        proj = self._projection(st)
+        clock.lap("projection")
+        contact = self._contacts(st, nb)
+        clock.lap("contacts")
+        t = self.session.time - self._t0
+        frame = Frame(t, st, proj, self.track, nb, contact)
+        rays = {r.name: r.measure(frame) for r in self._rays}
+        clock.lap("rays")
+        opponents = OPPONENTS.measure(frame)
+        clock.lap("sectors")
+        sensors = self._sensors(frame, rays, opponents, invalid)
+        clock.lap("sensors")
+        sumo_partners = self.session.sumo_collisions() if contact.partners else []
+        new_col, new_off = self.monitor.update(t, contact, sumo_partners, sensors.track_pos)
+        clock.lap("monitor")
+        snap = Snapshot(
+            time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,
+            new_offroad=new_off, progress_m=self._progress, laps=self._progress / self.track.length, steer=steer,
+            accel=accel, invalid_input=invalid, fired_events=fired,
         )
+        clock.lap("snapshot")
+        return snap
+
+    def _projection(self, st: dynamics.VehicleState) -> Projection:
+        """The ego on the track axis (s, e, heading error); progress along the loop accumulates [m]."""
+        proj = self.track.project(st.x, st.y, st.yaw, s_hint=self._s_prev)
+        self._progress += self.track.delta_s(self._s_prev, proj.s)
+        self._s_prev = proj.s
+        return proj
+
+    def _contacts(self, st: dynamics.VehicleState, nb: Neighbours) -> Contact:
+        """Body-to-body gaps, contacts and time-to-collision against every neighbour (oriented rectangles)."""
         c, s = math.cos(st.yaw), math.sin(st.yaw)
         ego_box = Box(st.x, st.y, st.yaw, self.params.length, self.params.width)
-        contact = check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
-        sensors = TorcsSensors(
+        return check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
+
+    def _sensors(self, f: Frame, rays: dict[str, np.ndarray], opponents: np.ndarray, invalid: bool) -> TorcsSensors:
+        """The TORCS sensors of this step; the requested non-ray sensors measured into ``readings``."""
+        st, nb, proj = f.state, f.neighbours, f.proj
+        c, s = math.cos(st.yaw), math.sin(st.yaw)
+        evx, evy = st.vx * c - st.vy * s, st.vx * s + st.vy * c  # ego velocity, world frame [m/s]
+        near = [i for i, g in enumerate(f.contact.gaps) if g < NEARBY_RANGE_M]
+        nearby, nearby_v = [], []
+        for i in near:
+            dx, dy = nb.x[i] - st.x, nb.y[i] - st.y
+            nearby.append((dx * c + dy * s, dy * c - dx * s, f.contact.gaps[i]))
+            rvx, rvy = nb.speed[i] * math.cos(nb.yaw[i]) - evx, nb.speed[i] * math.sin(nb.yaw[i]) - evy
+            nearby_v.append((rvx * c + rvy * s, rvy * c - rvx * s))
+        readings = {x.name: x.measure(f) for x in self._others}
+        return TorcsSensors(
             angle=proj.heading_error,
-            track_pos=track_pos,
-            track=rays,
-            opponents=opponent_sectors(st.x, st.y, st.yaw, nb.x, nb.y),
+            track_pos=proj.e / (0.5 * self.track.width),
+            track=rays.get(RANGE_FINDERS.name, self._no_track),
+            opponents=opponents,
             speed_x=st.vx * MPS_TO_KMH,
             speed_y=st.vy * MPS_TO_KMH,
             speed_z=0.0,
             rpm=st.rpm,
             wheel_spin_vel=np.asarray(st.wheel_spin, dtype=float),
             gear=st.gear,
-            focus=focus,
+            focus=rays.get("focus"),
             dist_from_start=self._progress,
             valid=not invalid,
-            nearby=tuple(
-                ((nb.x[i] - st.x) * c + (nb.y[i] - st.y) * s, (nb.y[i] - st.y) * c - (nb.x[i] - st.x) * s, g)
-                for i, g in enumerate(contact.gaps)
-                if g < NEARBY_RANGE_M
-            ),
-        )
-        sumo_partners = self.session.sumo_collisions() if contact.partners else []
-        t = self.session.time - self._t0
-        new_col, new_off = self.monitor.update(t, contact, sumo_partners, track_pos)
-        return Snapshot(
-            time=t,
-            ego=st,
-            proj=proj,
-            sensors=sensors,
-            neighbours=nb,
-            contact=contact,
-            new_collision=new_col,
-            new_offroad=new_off,
-            progress_m=self._progress,
-            laps=self._progress / tr.length,
-            steer=steer,
-            accel=accel,
-            invalid_input=invalid,
-            fired_events=fired,
+            nearby=tuple(nearby),
+            track_s_m=proj.s,
+            nearby_velocity=tuple(nearby_v),
+            readings=readings,
         )
 
     def _apply_events(self) -> tuple[str, ...]:
@@ -272,4 +325,4 @@ class World:
         return self.track.delta_s(snap.proj.s, p.s)
 
 
-__all__ = ["World", "Snapshot", "EGO_ID"]
+__all__ = ["World", "Snapshot", "STAGES", "StageHook", "EGO_ID"]

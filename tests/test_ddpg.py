@@ -290,7 +290,7 @@ def test_ddpg_controller() -> None:
         return np.array([s.angle, s.track_pos, s.speed_x / 200.0])
 
     ctl = DDPGController(policy, obs_fn)
-    assert isinstance(ctl, Controller) and ctl.name == "ddpg" and ctl.drives_in_sumo is False
+    assert isinstance(ctl, Controller) and ctl.name == "ddpg" and ctl.requirements.sumo_drives is False
     s = TorcsSensors(angle=0.1, track_pos=np.nan, track=np.full(19, 200.0), opponents=empty_opponents(),
                      speed_x=50.0, speed_y=0.0, speed_z=0.0, rpm=3000.0, wheel_spin_vel=np.zeros(4), gear=2)
     cmd = ctl.act(s)

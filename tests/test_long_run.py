@@ -20,6 +20,7 @@ MAX_GROWTH = 0.05  # RSS may grow at most 5 % after warm-up
 _COMMON = """
 import gc, json, sys, time
 import psutil
+from agents.base import NOTHING_EXTRA
 from agents.registry import make_controller
 from cosim.runner import controller_context
 from cosim.scenario import Scenario
@@ -36,7 +37,7 @@ scn = Scenario.model_validate({
     "ego": {"start_s_m": 100.0, "speed_mps": 12.0},
 })
 ctrl = make_controller("tracking", controller_context(scn))
-world = World(scn, seed=0, range_finders=False)
+world = World(scn, seed=0, requirements=NOTHING_EXTRA)
 """
 
 _STEPS = _COMMON + """

@@ -16,13 +16,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from agents.apf import APFController, apf_paper
-from agents.base import Command
+from agents.base import NOTHING_EXTRA, Command
 from agents.controllers import FusionController, tracking_for
 from agents.ddpg import Actor, ActorInference, DDPGController
 from agents.fusion import PAPER_WEIGHTS, fuse
 from agents.registry import ControllerContext, register
 from agents.tracking import PathTrackingController
-from cosim.observation import observation_layout, observation_vector
+from cosim.observation import gym_torcs_sensors, observation_layout, observation_vector
 from cosim.runner import run_episode
 from cosim.scenario import Scenario
 from cosim.sensors import N_SECTORS, SENSOR_RANGE_M, TRACK_ANGLES_DEG, TorcsSensors, opponent_sectors
@@ -194,9 +194,9 @@ def test_opponent_sectors_unchanged_for_ordinary_input() -> None:
 @given(sensors(), st.booleans())
 def test_observation_vector_is_finite_exactly_when_its_inputs_are(s: TorcsSensors, opponents: bool) -> None:
     with np.errstate(all="ignore"):
-        v = observation_vector(s, False, opponents)
+        v = observation_vector(s, gym_torcs_sensors(False, opponents))
     assert v.dtype == np.float32
-    assert v.shape == (len(observation_layout(False, opponents)),)
+    assert v.shape == (len(observation_layout(gym_torcs_sensors(False, opponents))),)
     raw = np.concatenate([[s.angle / math.pi], s.track / 200.0, [s.track_pos, s.speed_x / 300.0, s.speed_y / 300.0,
                           s.speed_z / 300.0], s.wheel_spin_vel / 100.0, [s.rpm / 10000.0],
                           s.opponents / 200.0 if opponents else []])
@@ -204,7 +204,7 @@ def test_observation_vector_is_finite_exactly_when_its_inputs_are(s: TorcsSensor
     assert (np.isfinite(v) == representable).all()
     # what the DDPG controller does with it: never a non-finite observation into the actor, and flagged
     ctrl = DDPGController(lambda o: (assert_finite_obs(o), np.zeros(2, np.float32))[1],
-                          lambda x: observation_vector(x, False, opponents))
+                          lambda x: observation_vector(x, gym_torcs_sensors(False, opponents)))
     with np.errstate(all="ignore"):
         c = ctrl.act(s)
     assert c.components["invalid_obs"] == (0.0 if representable.all() else 1.0)
@@ -251,8 +251,7 @@ class NanEveryThird:
     """Test-only controller: holds the lane, but emits NaN / inf commands on every third step."""
 
     name = "test_nan_every_third"
-    drives_in_sumo = False
-    needs_range_finders = False
+    requirements = NOTHING_EXTRA
 
     def __init__(self) -> None:
         self.k = 0

@@ -190,12 +190,39 @@ def test_golden_metrics(results, scenario: str, request: pytest.FixtureRequest) 
         path.write_text(json.dumps(new, indent=1, sort_keys=True) + "\n")
         return
     assert path.is_file(), f"no golden for {scenario}: run pytest -m scenarios --regen-goldens"
-    old = json.loads(path.read_text())
-    diffs = []
-    for ctrl, seeds in old.items():
-        for seed, metrics in seeds.items():
-            for m, v in metrics.items():
-                nv = new.get(ctrl, {}).get(seed, {}).get(m, float("nan"))
-                if not _close(v, nv, TOLERANCES[m]):
-                    diffs.append(f"{scenario} {ctrl} seed {seed} {m}: golden {v:.4g}, now {nv:.4g}")
+    old, now = _flat(json.loads(path.read_text())), _flat(new)
+    unknown = sorted(set(now) - set(old))  # a controller, seed or metric the golden has never seen
+    gone = sorted(set(old) - set(now))  # one the golden has and this run no longer gives
+    assert not unknown and not gone, (
+        f"{scenario}: the golden's keys differ from this run's (new: {[' '.join(k) for k in unknown][:6]}; "
+        f"missing: {[' '.join(k) for k in gone][:6]}); run pytest -m scenarios --regen-goldens on purpose"
+    )
+    diffs = [f"{scenario} {ctrl} seed {seed} {m}: golden {v:.4g}, now {now[ctrl, seed, m]:.4g}"
+             for (ctrl, seed, m), v in old.items() if not _close(v, now[ctrl, seed, m], TOLERANCES[m])]
     assert not diffs, "regression against tests/golden:\n  " + "\n  ".join(diffs)
+
+
+def _flat(golden: dict[str, dict[str, dict[str, float]]]) -> dict[tuple[str, str, str], float]:
+    return {(c, seed, m): v for c, seeds in golden.items() for seed, ms in seeds.items() for m, v in ms.items()}
+
+
+# metrics of the registry (cosim.metrics) that the goldens do not compare, each with the reason
+NOT_IN_GOLDENS: dict[str, str] = {
+    "collisions_per_run": "an aggregate of `collisions`, which is compared",
+    "collisions_per_km": "an aggregate of `collisions` and `distance_m`, both compared",
+    "collision_share": "an aggregate of `collisions`, which is compared",
+    "offroad_per_run": "an aggregate of `offroad_events`, which is compared",
+    "laps": "`distance_m` / lap length, compared through `distance_m`",
+    "min_ttc_s": "undefined (1e9) in most runs; the safety bounds check it where it matters",
+    "steps": "fixed by the scenario's duration unless the run ends early, which `distance_m` shows",
+    "sim_time_s": "as `steps`",
+    "invalid_inputs": "a robustness counter, tested in test_robustness.py",
+}
+
+
+def test_every_metric_is_in_the_goldens_or_says_why_not() -> None:
+    """A metric added to the registry must get a golden tolerance (and --regen-goldens) or a stated reason."""
+    from cosim.metrics import metrics
+
+    undecided = [m.name for m in metrics() if m.name not in TOLERANCES and m.name not in NOT_IN_GOLDENS]
+    assert not undecided, f"metrics neither compared with the goldens nor excused: {undecided}"

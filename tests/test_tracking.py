@@ -58,7 +58,7 @@ def test_traction_slip_rear_minus_front() -> None:
 def test_protocol_and_names() -> None:
     c = PathTrackingController()
     assert isinstance(c, Controller)
-    assert c.name == "tracking" and c.drives_in_sumo is False
+    assert c.name == "tracking" and c.requirements.sumo_drives is False
 
 
 def test_accelerates_below_target_in_steps() -> None:

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from agents.base import Requirements
 from cosim.scenario import Scenario
 from cosim.world import World
 
@@ -150,7 +151,7 @@ def test_ego_moved_by_move_to_xy_is_where_our_dynamics_put_it() -> None:
 
 
 def test_sumo_driven_ego_follows_its_lane() -> None:
-    w = World(scenario(ego={"start_s_m": 10.0, "speed_mps": 10.0}), seed=0, ego_by_sumo=True, range_finders=False)
+    w = World(scenario(ego={"start_s_m": 10.0, "speed_mps": 10.0}), seed=0, requirements=Requirements(sensors=(), sumo_drives=True))
     try:
         snap = w.reset()
         for _ in range(200):
