@@ -33,7 +33,9 @@ from __future__ import annotations
 
 import math
 from bisect import bisect_right
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
 
 GRAVITY = 9.81  # [m/s^2]
 _RPM_PER_RAD_S = 30.0 / math.pi  # [1/min per rad/s]
@@ -207,15 +209,21 @@ def initial_state(params: VehicleParams, x: float, y: float, yaw: float, speed: 
     if not (math.isfinite(speed) and speed >= 0.0):
         raise ValueError(f"speed must be finite and >= 0, got {speed}")
     omega = speed / params.wheel_radius
+    gear, rpm = gear_for(params, omega)
+    return VehicleState(x=float(x), y=float(y), yaw=math.remainder(float(yaw), _TWO_PI), vx=float(speed),
+                        gear=gear, rpm=rpm, wheel_spin=(omega, omega, omega, omega))
+
+
+def gear_for(params: VehicleParams, omega: float) -> tuple[int, float]:
+    """(gear, engine rpm) the automatic gearbox picks at rear-wheel speed ``omega`` [rad/s]: the lowest gear
+    below the up-shift speed; rpm held within [idle, redline]."""
     gear = len(params.gear_ratios)
     for i, ratio in enumerate(params.gear_ratios):
         if omega * ratio * params.final_drive * _RPM_PER_RAD_S <= params.rpm_shift_up:
             gear = i + 1
             break
     rpm = omega * params.gear_ratios[gear - 1] * params.final_drive * _RPM_PER_RAD_S
-    rpm = min(max(rpm, params.rpm_idle), params.rpm_redline)
-    return VehicleState(x=float(x), y=float(y), yaw=math.remainder(float(yaw), _TWO_PI), vx=float(speed),
-                        gear=gear, rpm=rpm, wheel_spin=(omega, omega, omega, omega))
+    return gear, min(max(rpm, params.rpm_idle), params.rpm_redline)
 
 
 def _fiala(stiffness: float, tan_alpha: float, fmax: float) -> float:
@@ -412,3 +420,50 @@ def step(params: VehicleParams, state: VehicleState, steer_cmd: float, accel_cmd
         wheel_spin=(omega_f - d_omega * spin_f, omega_f + d_omega * spin_f, omega_r - d_omega, omega_r + d_omega),
         steer_angle=delta,
     )
+
+
+# ------------------------------------------------------------------------------------------------ the models
+class VehicleModel(Protocol):
+    """An ego vehicle model the world integrates (chosen by a scenario's ``ego.model``).
+
+    Both functions take the shared :class:`VehicleParams` (each model reads the fields it uses) and give a
+    :class:`VehicleState`, so every sensor (speeds, rpm, gear, wheel spin) reads the same fields.
+    """
+
+    @property
+    def name(self) -> str: ...
+
+    def initial_state(self, params: VehicleParams, x: float, y: float, yaw: float,
+                      speed: float = 0.0) -> VehicleState: ...
+
+    def step(self, params: VehicleParams, state: VehicleState, steer_cmd: float, accel_cmd: float,
+             dt: float) -> VehicleState: ...
+
+
+@dataclass(frozen=True)
+class _Model:
+    name: str
+    initial_state: Callable[..., VehicleState]
+    step: Callable[[VehicleParams, VehicleState, float, float, float], VehicleState]
+
+
+SINGLE_TRACK: VehicleModel = _Model("single_track", initial_state, step)
+"""The default: this module's single-track model with Fiala tyres, friction circle and drivetrain."""
+
+
+def _kinematic() -> VehicleModel:
+    from cosim.kinematic import kinematic_step
+
+    return _Model("kinematic_bicycle", initial_state, kinematic_step)
+
+
+def vehicle_model(name: str) -> VehicleModel:
+    """The model of a scenario's ``ego.model``: ``single_track`` (default) or ``kinematic_bicycle``."""
+    if name == "single_track":
+        return SINGLE_TRACK
+    if name == "kinematic_bicycle":
+        return _kinematic()
+    raise ValueError(f"unknown vehicle model {name!r} (known: {', '.join(VEHICLE_MODELS)})")
+
+
+VEHICLE_MODELS: tuple[str, ...] = ("single_track", "kinematic_bicycle")

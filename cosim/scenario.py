@@ -55,6 +55,17 @@ class EgoSpec(_Frozen):
         default=None, description="cruise speed for the path-tracking speed rule [m/s]; default 0.8 x speed limit"
     )
     vehicle: dict[str, float] = Field(default_factory=dict, description="VehicleParams overrides")
+    model: str = Field(default="single_track",
+                       description="ego vehicle model: single_track (tyres, drivetrain) or kinematic_bicycle")
+
+    @field_validator("model")
+    @classmethod
+    def _known_model(cls, v: str) -> str:
+        from cosim.dynamics import VEHICLE_MODELS
+
+        if v not in VEHICLE_MODELS:
+            raise ValueError(f"unknown vehicle model {v!r} (known: {', '.join(VEHICLE_MODELS)})")
+        return v
 
     @field_validator("vehicle")
     @classmethod

@@ -4,7 +4,8 @@ Knows nothing of RL. Each :meth:`World.step` takes a steering and an acceleratio
 (TORCS: steer +1 = full left; accel < 0 brakes) and returns a frozen :class:`Snapshot`:
 
 1. commands sanitised (NaN/inf -> 0, flagged ``invalid_input``) and clipped to [-1, 1];
-2. the ego's single-track model integrated over the step (skipped when SUMO drives the ego);
+2. the ego's vehicle model (the scenario's ``ego.model``, default the single-track model) integrated over
+   the step (skipped when SUMO drives the ego);
 3. the ego placed in SUMO with moveToXY so SUMO drivers see it; SUMO steps;
 4. scripted events whose trigger (time or gap) is reached are applied for the next step;
 5. the observation, in named stages (:data:`STAGES`): neighbours read from the context subscription, the ego
@@ -123,6 +124,7 @@ class World:
         self.seed = scenario.seed if seed is None else seed
         self.track: Track = load_track(scenario.track, scenario.loop_edges)
         self.params = dynamics.VehicleParams(**cast("dict[str, Any]", scenario.ego.vehicle))
+        self.model: dynamics.VehicleModel = dynamics.vehicle_model(scenario.ego.model)
         check_against_track(scenario, self.track, self.params.length, self.params.width)
         self.requirements = requirements
         self.ego_by_sumo = requirements.sumo_drives
@@ -172,12 +174,12 @@ class World:
         x, y, heading = self.track.pose_at(start_s, scn.ego.lateral_offset_m)
         if self.ego_by_sumo:
             x, y, heading, _ = self.session.ego_pose()
-        self.state = dynamics.initial_state(self.params, x, y, heading, scn.ego.speed_mps)
+        self.state = self.model.initial_state(self.params, x, y, heading, scn.ego.speed_mps)
         self._s_prev = self.track.project(x, y, heading).s
         self._progress = 0.0
         if not self.ego_by_sumo:
             # the others were inserted and move during the next step: the ego coasts through it with them
-            self.state = dynamics.step(self.params, self.state, 0.0, 0.0, self.dt)
+            self.state = self.model.step(self.params, self.state, 0.0, 0.0, self.dt)
             self.session.move_ego(self.state.x, self.state.y, self.state.yaw, self.state.speed)
         self.session.step()
         self._t0 = self.session.time  # episode time is 0 at the first snapshot
@@ -192,7 +194,7 @@ class World:
         steer, bad_s = _sanitise(steer)
         accel, bad_a = _sanitise(accel)
         if not self.ego_by_sumo:
-            self.state = st = dynamics.step(self.params, self.state, steer, accel, self.dt)
+            self.state = st = self.model.step(self.params, self.state, steer, accel, self.dt)
             clock.lap("dynamics")
             self.session.move_ego(st.x, st.y, st.yaw, st.speed)
             clock.lap("move")
@@ -213,7 +215,7 @@ class World:
         assert self.state is not None
         if self.ego_by_sumo:
             x, y, yaw, v = self.session.ego_pose()
-            self.state = dynamics.initial_state(self.params, x, y, yaw, v)
+            self.state = self.model.initial_state(self.params, x, y, yaw, v)
         st = self.state
         nb = self.session.neighbours()
         clock.lap("neighbours")
