@@ -70,6 +70,13 @@ def cmd_check(args: argparse.Namespace) -> int:
         p = VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle))  # validated by EgoSpec
         check_against_track(scn, track, p.length, p.width)
         print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {track.lanes} lanes)")
+        from cosim.scenario import ego_vclass, traffic_vclass
+
+        for who, vc in (("ego", ego_vclass(scn, track)), ("traffic", traffic_vclass(scn, track))):
+            banned = track.lanes_forbidding(vc)
+            if banned:
+                print(f"  note: {who} vehicle class {vc!r}: lanes {', '.join(banned)} forbid it "
+                      "(SUMO cars keep off them)")
     return 0
 
 

@@ -8,7 +8,9 @@ The axis is a closed polyline resampled to ~1 m. Between two vertices the frame 
 interpolated vertex normals* ``N(t) = (1 - t) N_i + t N_{i+1}``, so a point is written
 ``p = a_i + t (b_i - a_i) + e N(t)``.  That frame covers the road without gaps or overlaps (for
 ``|e| < 1/|curvature|``), makes ``s``, ``e`` and the heading continuous, and makes ``pose_at`` and
-``project`` exact inverses.  The road borders are the polylines ``e = +-width/2`` of that frame.
+``project`` exact inverses.  The road borders are the polylines ``e = +-width_at(s)/2`` of that frame: the
+width [m] and the lane count may change along the loop (2 lanes feeding 1), and ``trackPos``, the range
+finders and the off-road test use the local width.
 
 Build a :class:`Track` with :func:`cosim.tracks.load_track` (it builds and validates the net).
 """
@@ -61,7 +63,9 @@ class Piece:
 
     s0, s1 [m]: start / end arc length on the track axis; edge: normal edge id (for an internal piece, the
     next normal edge, so that positions there map to its start); internal: whether it is a junction lane;
-    speed [m/s]: the lane speed limit; lane_lengths [m]: SUMO's length of each lane (index 0 = rightmost).
+    speed [m/s]: the lane speed limit; lane_lengths [m]: SUMO's length of each lane (index 0 = rightmost);
+    lane_widths [m] and allowed (the SUMO vehicle classes each lane permits) per lane, those of the next
+    normal edge for an internal piece (empty when unknown).
     """
 
     s0: float
@@ -70,6 +74,13 @@ class Piece:
     internal: bool
     speed: float
     lane_lengths: tuple[float, ...]
+    lane_widths: tuple[float, ...] = ()
+    allowed: tuple[frozenset[str], ...] = ()
+
+    @property
+    def lanes(self) -> int:
+        """Number of lanes of this stretch."""
+        return len(self.lane_lengths)
 
 
 def _polyline_length(p: np.ndarray) -> np.ndarray:
@@ -145,17 +156,20 @@ class Track:
     """Closed road axis of a looped SUMO track with a fast curvilinear frame (see the module docstring).
 
     Attributes: name; net_file (Path); edges (loop order, normal edges only); length [m]; width [m] (road
-    width = sum of lane widths, the narrowest edge of the loop); lanes; lane_width [m]; centre (N,2) [m];
+    width = sum of lane widths, the narrowest edge of the loop; :meth:`width_at` gives the local width);
+    lanes (the fewest lanes of any edge; :meth:`lanes_at` gives the local count); lane_width [m]; centre (N,2) [m];
     s_nodes (N,) [m]; heading (N,) [rad]; curvature (N,) [1/m]; pieces (edge stretches along s);
     speed_limit [m/s] (length-weighted mean of the edge speeds); max_speed_limit [m/s].
     """
 
     def __init__(self, name: str, net_file: Path, edges: tuple[str, ...], axis: np.ndarray,
-                 piece_specs: list[tuple[float, str, bool, float, tuple[float, ...]]],
-                 lanes: int, width: float) -> None:
+                 piece_specs: list[tuple[float, str, bool, float, tuple[float, ...]]] | list[Piece],
+                 lanes: int, width: float, widths: np.ndarray | None = None) -> None:
         """Build from a raw closed axis polyline (first vertex not repeated) and piece boundaries.
 
-        ``piece_specs``: (raw arc length at piece start [m], edge id, internal?, speed [m/s], lane lengths).
+        ``piece_specs``: :class:`Piece` objects whose s0 is the raw arc length at the piece start [m] (or
+        tuples (s0, edge id, internal?, speed [m/s], lane lengths)); ``widths``: the road width [m] at each
+        raw axis vertex (None: ``width`` everywhere).
         """
         raw = np.asarray(axis, dtype=float)
         closed = np.vstack((raw, raw[:1]))
@@ -164,6 +178,11 @@ class Track:
         n = max(8, round(raw_len / RESAMPLE_SPACING_M))
         t = np.arange(n) * (raw_len / n)
         centre = np.column_stack((np.interp(t, c, closed[:, 0]), np.interp(t, c, closed[:, 1])))
+        if widths is None:
+            node_width = np.full(n, float(width))
+        else:
+            w_raw = np.asarray(widths, dtype=float)
+            node_width = np.interp(t, c, np.concatenate((w_raw, w_raw[:1])))
         seg = np.roll(centre, -1, axis=0) - centre
         seg_len = np.hypot(seg[:, 0], seg[:, 1])
         s_nodes = np.concatenate(([0.0], np.cumsum(seg_len)[:-1]))
@@ -188,11 +207,13 @@ class Track:
 
         scale = length / raw_len
         pieces = []
-        for j, (s0, edge, internal, speed, lane_lengths) in enumerate(piece_specs):
-            s1 = piece_specs[j + 1][0] if j + 1 < len(piece_specs) else raw_len
-            pieces.append(Piece(s0 * scale, s1 * scale, edge, internal, speed, lane_lengths))
+        specs = [p if isinstance(p, Piece) else Piece(p[0], p[0], p[1], p[2], p[3], p[4]) for p in piece_specs]
+        for j, p in enumerate(specs):
+            s1 = specs[j + 1].s0 if j + 1 < len(specs) else raw_len
+            pieces.append(Piece(p.s0 * scale, s1 * scale, p.edge, p.internal, p.speed, p.lane_lengths,
+                                p.lane_widths, p.allowed))
 
-        for a in (centre, s_nodes, heading, kappa, normal, seg, seg_len, dnormal, dheading):
+        for a in (centre, s_nodes, heading, kappa, normal, seg, seg_len, dnormal, dheading, node_width):
             a.setflags(write=False)
         self.name = name
         self.net_file = Path(net_file)
@@ -201,6 +222,8 @@ class Track:
         self.lanes = int(lanes)
         self.width = float(width)
         self.lane_width = self.width / self.lanes
+        self.node_width = node_width
+        self._width_list = node_width.tolist()
         self.centre = centre
         self.s_nodes = s_nodes
         self.heading = heading
@@ -234,8 +257,8 @@ class Track:
 
     # ------------------------------------------------------------------ construction helpers
     def _build_borders(self) -> None:
-        """Border polylines at e = +-width/2 and the simplified, s-sorted segment table for range finders."""
-        half = 0.5 * self.width
+        """Border polylines at e = +-width_at(s)/2 and the simplified, s-sorted segment table for range finders."""
+        half = 0.5 * self.node_width[:, None]
         left = self.centre + half * self._normal
         right = self.centre - half * self._normal
         left.setflags(write=False)
@@ -405,14 +428,74 @@ class Track:
         pos = (s - p.s0) * lane_len / max(p.s1 - p.s0, 1e-9)
         return p.edge, lane, min(max(pos, 0.0), max(lane_len - 0.1, 0.0))
 
-    def lane_offset(self, lane: int) -> float:
-        """Lateral offset e [m] of the centre of lane ``lane`` (0 = rightmost) from the axis."""
-        return (lane - 0.5 * (self.lanes - 1)) * self.lane_width
+    def width_at(self, s: float) -> float:
+        """Road width [m] at arc length s [m] (sum of the lane widths there, blended across junctions)."""
+        s = float(s) % self.length
+        i = self._segment_of(s)
+        t = (s - self._s_list[i]) / self._len_list[i]
+        w0 = self._width_list[i]
+        return w0 + t * (self._width_list[(i + 1) % self._n] - w0)
 
-    def lane_at(self, e: float) -> int:
-        """Index of the lane (0 = rightmost) that contains lateral offset e [m], clamped to the road."""
-        i = math.floor((e + 0.5 * self.width) / self.lane_width)
-        return min(max(i, 0), self.lanes - 1)
+    def lanes_at(self, s: float) -> int:
+        """Number of lanes at arc length s [m] (inside a junction: those of the next edge)."""
+        return self._piece_at(s).lanes
+
+    def _lane_edges(self, s: float) -> list[float]:
+        """Lateral offsets e [m] of the lane boundaries at s, from the right border to the left one."""
+        p = self._piece_at(s)
+        w = self.width_at(s)
+        lw = p.lane_widths or tuple(w / p.lanes for _ in range(p.lanes))
+        scale = w / sum(lw)
+        out = [-0.5 * w]
+        for x in lw:
+            out.append(out[-1] + x * scale)
+        return out
+
+    def lane_offset(self, lane: int, s: float | None = None) -> float:
+        """Lateral offset e [m] of the centre of lane ``lane`` (0 = rightmost) from the axis.
+
+        Without ``s``: on the narrowest cross-section (``lanes`` lanes of ``lane_width``); with ``s``: at
+        that arc length (ValueError if the lane does not exist there).
+        """
+        if s is None:
+            return (lane - 0.5 * (self.lanes - 1)) * self.lane_width
+        b = self._lane_edges(s)
+        if not 0 <= lane < len(b) - 1:
+            raise ValueError(f"lane {lane} does not exist at s={float(s) % self.length:.1f} m ({len(b) - 1} lanes)")
+        return 0.5 * (b[lane] + b[lane + 1])
+
+    def lane_at(self, e: float, s: float | None = None) -> int:
+        """Index of the lane (0 = rightmost) that contains lateral offset e [m], clamped to the road.
+
+        Without ``s`` on the narrowest cross-section; with ``s`` at that arc length.
+        """
+        if s is None:
+            i = math.floor((e + 0.5 * self.width) / self.lane_width)
+            return min(max(i, 0), self.lanes - 1)
+        b = self._lane_edges(s)
+        return min(max(bisect.bisect_right(b, e) - 1, 0), len(b) - 2)
+
+    def lanes_forbidding(self, vclass: str) -> list[str]:
+        """SUMO ids (``edge_index``) of the loop's lanes that do not allow vehicle class ``vclass``."""
+        return [f"{p.edge}_{k}" for p in self.pieces if not p.internal
+                for k, allowed in enumerate(p.allowed) if vclass not in allowed]
+
+    def default_vclass(self) -> str:
+        """A SUMO vehicle class the loop can carry: ``passenger`` when every edge has a lane allowing it,
+        else the class allowed on the most of the loop's lanes among those every edge allows (ties: by name).
+        """
+        normal = [p for p in self.pieces if not p.internal and p.allowed]
+        if not self.edges_forbidding("passenger") or not normal:
+            return "passenger"
+        classes = sorted(set().union(*(a for p in normal for a in p.allowed)))
+        usable = [c for c in classes if not self.edges_forbidding(c)]
+        if not usable:
+            return "passenger"  # nothing fits: the scenario check names the lanes
+        return max(usable, key=lambda c: (sum(c in a for p in normal for a in p.allowed), -classes.index(c)))
+
+    def edges_forbidding(self, vclass: str) -> list[str]:
+        """Loop edges on which no lane allows ``vclass`` (a route of that class cannot pass them)."""
+        return [p.edge for p in self.pieces if not p.internal and p.allowed and not any(vclass in a for a in p.allowed)]
 
     def delta_s(self, s0: float, s1: float) -> float:
         """Signed progress [m] from s0 to s1 along the loop, in (-length/2, length/2]."""
@@ -462,13 +545,13 @@ class Track:
         """Distances [m] from (x, y) to the road borders along ``yaw - radians(angle)`` for each angle.
 
         Angles are clockwise from the heading (TORCS: -90 = left, +90 = right). A ray that meets no border
-        within ``max_range`` reads ``max_range``. Off the road (|e| > width/2) every entry is -1, as TORCS.
+        within ``max_range`` reads ``max_range``. Off the road (|e| > width_at(s)/2) every entry is -1, as TORCS.
         Only border segments within about [s - 40, s + max_range + 20] m of arc length are tested.
         """
         ia, phase = _ray_angles(tuple(angles_deg))
         n = len(ia) // 2
         _, _, e, s = self._frame(x, y, s_hint)
-        if abs(e) > 0.5 * self.width:
+        if abs(e) > 0.5 * self.width_at(s):
             return np.full(n, -1.0)
         span = max_range + 2.0 * BORDER_MAX_SEGMENT_M + 20.0
         if span >= self.length:

@@ -29,6 +29,18 @@ NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
 
+def _check_vclass(v: str | None) -> str | None:
+    """A SUMO vehicle class name (``passenger``, ``vip``, ...), or None for "taken from the net"."""
+    if v is None:
+        return v
+    from sumolib.net.lane import SUMO_VEHICLE_CLASSES, SUMO_VEHICLE_CLASSES_DEPRECATED
+
+    known = sorted(set(SUMO_VEHICLE_CLASSES) - set(SUMO_VEHICLE_CLASSES_DEPRECATED))
+    if v not in known:
+        raise ValueError(f"{v!r} is not a SUMO vehicle class (one of {', '.join(known)})")
+    return v
+
+
 class ScenarioError(ValueError):
     """A scenario (or suite) file is wrong: the message names the file, the field and the reason."""
 
@@ -55,6 +67,11 @@ class EgoSpec(_Frozen):
         default=None, description="cruise speed for the path-tracking speed rule [m/s]; default 0.8 x speed limit"
     )
     vehicle: dict[str, float] = Field(default_factory=dict, description="VehicleParams overrides")
+    vclass: str | None = Field(
+        default=None, description="SUMO vehicle class of the ego; None = one the loop's lanes allow (passenger if they do)"
+    )
+
+    _vclass = field_validator("vclass")(classmethod(lambda cls, v: _check_vclass(v)))
 
     @field_validator("vehicle")
     @classmethod
@@ -91,6 +108,11 @@ class TrafficSpec(_Frozen):
     clear_ahead_m: NonNegFloat = Field(default=40.0, description="no background car within this gap ahead of the ego at start [m]")
     clear_behind_m: NonNegFloat = Field(default=20.0, description="no background car within this gap behind the ego at start [m]")
     lane_change: bool = Field(default=True, description="background cars may change lanes")
+    vclass: str | None = Field(
+        default=None, description="SUMO vehicle class of the background and named cars; None = as the ego's"
+    )
+
+    _vclass = field_validator("vclass")(classmethod(lambda cls, v: _check_vclass(v)))
 
     @model_validator(mode="after")
     def _count_or_density(self) -> TrafficSpec:
@@ -290,10 +312,24 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
         raise ScenarioError(
             src, "ego.start_s_m", f"{scn.ego.start_s_m} m is beyond the loop (length {track.length:.1f} m)"
         )
-    if abs(scn.ego.lateral_offset_m) >= track.width / 2:
+    start_w = track.width_at(scn.ego.start_s_m)
+    if abs(scn.ego.lateral_offset_m) >= start_w / 2:
         raise ScenarioError(
-            src, "ego.lateral_offset_m", f"{scn.ego.lateral_offset_m} m is off the {track.width:.1f} m road"
+            src, "ego.lateral_offset_m", f"{scn.ego.lateral_offset_m} m is off the {start_w:.1f} m road"
         )
+    for field, vclass in (("ego.vclass", ego_vclass(scn, track)), ("traffic.vclass", traffic_vclass(scn, track))):
+        blocked = track.edges_forbidding(vclass)
+        if blocked:
+            lanes = [ln for ln in track.lanes_forbidding(vclass) if ln.rsplit("_", 1)[0] in blocked]
+            raise ScenarioError(src, field, f"vehicle class {vclass!r} may not use lanes {', '.join(lanes)} "
+                                "(no lane of their edge allows it): set [ego] vclass / [traffic] vclass to a class "
+                                "the net allows")
+    ego_lane = track.lane_at(scn.ego.lateral_offset_m, scn.ego.start_s_m)
+    edge, _ = track.edge_at(scn.ego.start_s_m)
+    vc = ego_vclass(scn, track)
+    if f"{edge}_{ego_lane}" in track.lanes_forbidding(vc):
+        raise ScenarioError(src, "ego.lateral_offset_m", f"the ego starts on lane {edge}_{ego_lane}, which forbids "
+                            f"vehicle class {vc!r}")
     if scn.traffic.lane_weights is not None and len(scn.traffic.lane_weights) != track.lanes:
         raise ScenarioError(
             src, "traffic.lane_weights", f"has {len(scn.traffic.lane_weights)} entries, track has {track.lanes} lanes"
@@ -303,7 +339,7 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
             raise ScenarioError(src, f"vehicles[{k}].lane", f"lane {v.lane} does not exist (track has {track.lanes})")
         if abs(v.ahead_m) >= track.length / 2:
             raise ScenarioError(src, f"vehicles[{k}].ahead_m", f"{v.ahead_m} m is more than half the loop")
-        lane_y = (v.lane + 0.5) * track.lane_width - track.width / 2
+        lane_y = track.lane_offset(v.lane)
         if abs(v.ahead_m) < vehicle_length_m and abs(lane_y - scn.ego.lateral_offset_m) < vehicle_width_m:
             raise ScenarioError(src, f"vehicles[{k}]", f"{v.id!r} is placed on top of the ego")
     _check_traffic_fits(scn, track, src)
@@ -350,3 +386,13 @@ def _check_traffic_fits(scn: Scenario, track: Track, src: str) -> None:
                 f"need {m} cars {free / m:.1f} m apart, min {MIN_BACKGROUND_SPACING_M:.0f} m: at most "
                 f"{fit} per lane)"
             )
+
+
+def ego_vclass(scn: Scenario, track: Track) -> str:
+    """The ego's SUMO vehicle class: the scenario's ``ego.vclass``, else one the loop allows."""
+    return scn.ego.vclass or track.default_vclass()
+
+
+def traffic_vclass(scn: Scenario, track: Track) -> str:
+    """The background and named cars' SUMO vehicle class: ``traffic.vclass``, else the ego's."""
+    return scn.traffic.vclass or ego_vclass(scn, track)

@@ -5,13 +5,20 @@ either placed each step with ``moveToXY`` (bit 1 of keepRoute set: exact positio
 so that SUMO drivers see and react to it, or, for the ``sumo`` controller, driven by SUMO itself.
 Neighbours within the sensor range come from one context subscription per step.
 
-libsumo holds one simulation per process: a second :meth:`SumoSession.start` in the same process replaces
-the first. Errors are wrapped in :class:`SumoError` with the scenario's name and a readable reason.
+libsumo holds one simulation per process. The first session started in a process takes it; a further
+session started while that one runs gets its own SUMO process over a labelled TraCI connection (same
+results, slower per step), so two worlds or envs in one process (gymnasium's ``SyncVectorEnv``, SB3's
+``DummyVecEnv``, a separate evaluation env) never share one simulation, and closing one leaves the others
+running. For speed, give each env its own process (``AsyncVectorEnv`` / ``SubprocVecEnv``). Errors are
+wrapped in :class:`SumoError` with the scenario's name and a readable reason.
 """
 
 from __future__ import annotations
 
+import bisect
+import itertools
 import math
+import os
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +29,7 @@ import numpy as np
 import sumolib
 
 from cosim.geometry import Track
-from cosim.scenario import Scenario
+from cosim.scenario import Scenario, ego_vclass, traffic_vclass
 
 EGO_ID = "ego"
 BG_TYPE = "bg"
@@ -74,6 +81,15 @@ def yaw_to_sumo_angle(yaw: float) -> float:
     return (90.0 - math.degrees(yaw)) % 360.0
 
 
+_libsumo_owner: SumoSession | None = None  # the session holding this process's libsumo simulation
+_labels = itertools.count()
+
+
+def libsumo_in_use() -> bool:
+    """True when a session of this process holds the libsumo simulation."""
+    return _libsumo_owner is not None and _libsumo_owner.running
+
+
 def _sumo_module(backend: str) -> ModuleType:
     if backend == "libsumo":
         import libsumo
@@ -108,9 +124,13 @@ class SumoSession:
         self.scenario, self.track, self.seed = scenario, track, seed
         self.ego_length, self.ego_width = ego_length_m, ego_width_m
         self.ego_by_sumo = ego_by_sumo
-        self.backend = "traci" if gui else backend
+        if backend not in ("libsumo", "traci"):
+            raise ValueError(f"unknown SUMO backend {backend!r} (libsumo or traci)")
+        self.requested_backend = "traci" if gui else backend
+        self.backend = self.requested_backend  # the one in use once started (see start)
         self.gui = gui
-        self.ts: Any = _sumo_module(self.backend)
+        self.ts: Any = None
+        self._constants: Any = None
         self._tmp: tempfile.TemporaryDirectory[str] | None = None
         self._sizes: dict[str, tuple[float, float]] = {}
         self.running = False
@@ -126,6 +146,7 @@ class SumoSession:
         # SUMO copies a repeated route into every vehicle: repeat only as often as an episode can need
         laps = math.ceil(self.scenario.duration_s * MAX_SPEED_FOR_ROUTES_MPS / self.track.length) + 2
         repeat = min(laps, MAX_ROUTE_REPEAT)
+        ego_cls, other_cls = ego_vclass(self.scenario, self.track), traffic_vclass(self.scenario, self.track)
         routes = []
         for k in range(len(edges)):
             rot = " ".join(edges[k:] + edges[:k])
@@ -133,11 +154,11 @@ class SumoSession:
         text = "\n".join(
             [
                 "<routes>",
-                f'  <vType id="{BG_TYPE}" vClass="passenger" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" sigma="{tr.sigma}" '
+                f'  <vType id="{BG_TYPE}" vClass="{other_cls}" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" sigma="{tr.sigma}" '
                 f'speedFactor="normc({tr.speed_factor},{tr.speed_dev},0.2,2.0)"/>',
-                f'  <vType id="{NAMED_TYPE}" vClass="passenger" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" '
+                f'  <vType id="{NAMED_TYPE}" vClass="{other_cls}" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" '
                 'sigma="0" speedFactor="1"/>',
-                f'  <vType id="{EGO_TYPE}" vClass="passenger" length="{self.ego_length}" width="{self.ego_width}" '
+                f'  <vType id="{EGO_TYPE}" vClass="{ego_cls}" length="{self.ego_length}" width="{self.ego_width}" '
                 'sigma="0" speedFactor="1" color="1,0,0"/>',
                 *routes,
                 *self._vehicles_xml(),
@@ -171,12 +192,18 @@ class SumoSession:
             cmd += ["--start", "true", "--quit-on-end", "true"]
         return cmd + list(scn.sumo.extra_options)
 
-    def _place(self, s: float, lane: int, length_m: float) -> tuple[str, float, int]:
+    def _place(self, s: float, lane: int, length_m: float, vclass: str) -> tuple[str, float, int]:
         """(route id, depart position [m], lane) that puts a body of ``length_m`` centred at arc length s.
 
-        SUMO's depart position is the front bumper, so the front goes half a length ahead of s.
+        SUMO's depart position is the front bumper, so the front goes half a length ahead of s. Where the
+        lane does not exist (fewer lanes there) or forbids ``vclass``, the nearest lane that allows it is taken.
         """
-        edge, lane, pos = self.track.lane_position((s + 0.5 * length_m) % self.track.length, lane)
+        s_front = (s + 0.5 * length_m) % self.track.length
+        piece = self.track.pieces[max(bisect.bisect_right([p.s0 for p in self.track.pieces], s_front) - 1, 0)]
+        ok = [k for k in range(piece.lanes) if not piece.allowed or vclass in piece.allowed[k]]
+        if ok and lane not in ok:
+            lane = min(ok, key=lambda k: (abs(k - lane), k))
+        edge, lane, pos = self.track.lane_position(s_front, lane)
         return f"loop{self.track.edges.index(edge)}", max(pos, 0.1), lane
 
     def start(self) -> None:
@@ -184,11 +211,20 @@ class SumoSession:
         self.close()
         self._tmp = tempfile.TemporaryDirectory(prefix="cosim-")
         routes = self._write_routes(Path(self._tmp.name))
+        global _libsumo_owner
+        # libsumo is taken by another running session of this process: this one gets its own TraCI connection
+        self.backend = "traci" if self.requested_backend == "traci" or libsumo_in_use() else "libsumo"
+        mod = _sumo_module(self.backend)
+        self._constants = mod.constants
         try:
             if self.backend == "traci":
-                self.ts.start(self._command(routes), label=f"cosim-{id(self)}")
+                label = f"cosim-{os.getpid()}-{next(_labels)}"
+                mod.start(self._command(routes), label=label)
+                self.ts = mod.getConnection(label)
             else:
-                self.ts.start(self._command(routes))
+                mod.start(self._command(routes))
+                self.ts = mod
+                _libsumo_owner = self
         except Exception as exc:  # libsumo gives a bare "Process Error"; say what was being started
             raise self._fail(f"SUMO did not start on net {self.track.net_file}", exc) from None
         self.running = True
@@ -211,10 +247,12 @@ class SumoSession:
         """
         scn = self.scenario
         ego_s = scn.ego.start_s_m
-        ego_lane = self.track.lane_at(scn.ego.lateral_offset_m)
+        ego_lane = self.track.lane_at(scn.ego.lateral_offset_m, ego_s)
+        classes = {EGO_TYPE: ego_vclass(scn, self.track), NAMED_TYPE: traffic_vclass(scn, self.track),
+                   BG_TYPE: traffic_vclass(scn, self.track)}
 
         def veh(vid: str, vtype: str, s: float, lane: int, length: float, speed: str, checks: bool) -> str:
-            route, pos, lane = self._place(s, lane, length)
+            route, pos, lane = self._place(s, lane, length, classes[vtype])
             extra = "" if checks else ' insertionChecks="none"'
             return (f'  <vehicle id="{vid}" type="{vtype}" route="{route}" depart="0" departPos="{pos:.2f}" '
                     f'departLane="{lane}" departSpeed="{speed}"{extra}/>')
@@ -291,7 +329,7 @@ class SumoSession:
         )
 
     def _const(self) -> Any:
-        return self.ts.constants
+        return self._constants
 
     # ----------------------------------------------------------------------------------------- per step
     def move_ego(self, x: float, y: float, yaw: float, speed: float) -> None:
@@ -371,12 +409,15 @@ class SumoSession:
 
     def close(self) -> None:
         """Close SUMO (safe to call twice) and remove the temporary route file."""
+        global _libsumo_owner
         if self.running:
             try:
                 self.ts.close()
             except Exception:  # noqa: BLE001 - a dead SUMO is closed already
                 pass
             self.running = False
+        if _libsumo_owner is self:
+            _libsumo_owner = None
         if self._tmp is not None:
             self._tmp.cleanup()
             self._tmp = None

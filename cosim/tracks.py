@@ -14,9 +14,10 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+import numpy as np
 import sumolib
 
-from cosim.geometry import Track, mean_axis
+from cosim.geometry import Piece, Track, mean_axis
 
 TRACKS_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "tracks"
 NETCONVERT_OPTIONS: tuple[str, ...] = (
@@ -175,48 +176,133 @@ def _lane_chain(net: sumolib.net.Net, via: str, target: str) -> list[tuple[float
     return shape
 
 
+JUMP_TOLERANCE_M = 0.05  # a gap between consecutive stretches of the axis (or of the width) above this is blended
+MAX_LATERAL_SLOPE = 0.375  # the blend moves the axis at most this far sideways per metre of arc [m/m]
+DENSIFY_SPACING_M = 0.5  # spacing of the axis vertices where a jump is blended [m]
+
+
+def _smoothstep(u: np.ndarray) -> np.ndarray:
+    return u * u * (3.0 - 2.0 * u)
+
+
+def _densify(points: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """An open polyline and a value per vertex resampled to at most ``DENSIFY_SPACING_M`` apart."""
+    c = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))))
+    if len(points) < 2 or c[-1] <= 0.0:
+        return points, values
+    t = np.linspace(0.0, c[-1], max(2, int(np.ceil(c[-1] / DENSIFY_SPACING_M)) + 1))
+    xy = np.column_stack((np.interp(t, c, points[:, 0]), np.interp(t, c, points[:, 1])))
+    return xy, np.interp(t, c, values)
+
+
+def blend_jumps(parts: list[np.ndarray], widths: list[np.ndarray]) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Make a closed chain of axis stretches (and the road width along them) continuous.
+
+    Where one stretch ends ``d`` [m] beside the start of the next (a lane count that changes: SUMO's lane
+    shapes, and so their mean, move sideways at the node), or the width jumps by ``dw`` [m], both sides are
+    moved towards each other with a smoothstep over a window of half-length ``T = max(|d|, |dw|/2) * 1.5 /
+    (2 MAX_LATERAL_SLOPE)`` (at least 1 m) centred on the junction: the axis moves at most
+    ``MAX_LATERAL_SLOPE`` m sideways per metre of arc, and a border that was continuous (the left border of
+    a right lane that ends) stays continuous. Chains without jumps are returned unchanged.
+    """
+    k = len(parts)
+    gaps = [parts[(j + 1) % k][0] - parts[j][-1] for j in range(k)]
+    wgaps = [float(widths[(j + 1) % k][0] - widths[j][-1]) for j in range(k)]
+    if all(np.hypot(*g) <= JUMP_TOLERANCE_M and abs(w) <= JUMP_TOLERANCE_M for g, w in zip(gaps, wgaps, strict=True)):
+        return parts, widths
+    dense = [_densify(p, w) for p, w in zip(parts, widths, strict=True)]
+    pts = [d[0].copy() for d in dense]
+    wds = [d[1].copy() for d in dense]
+    # arc position of every vertex on the closed chain (both ends of a gap at the same position)
+    arcs, pos = [], 0.0
+    for p in pts:
+        c = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(p, axis=0).T))))
+        arcs.append(pos + c)
+        pos += c[-1]
+    total = pos
+    for j in range(k):
+        d, dw = gaps[j], wgaps[j]
+        size = max(float(np.hypot(*d)), 0.5 * abs(dw))
+        if size <= JUMP_TOLERANCE_M:
+            continue
+        half = max(1.5 * size / (2.0 * MAX_LATERAL_SLOPE), 1.0)
+        boundary = arcs[j][-1]
+        for m in range(k):
+            rel = (arcs[m] - boundary + 0.5 * total) % total - 0.5 * total  # signed arc distance [m]
+            r = _smoothstep(np.clip((rel + half) / (2.0 * half), 0.0, 1.0))
+            after = rel >= 0.0 if m == (j + 1) % k else rel > 0.0  # the next stretch starts at rel >= 0
+            shift = np.where(after, r - 1.0, r)  # before the junction: +r d, after it: -(1 - r) d
+            inside = np.abs(rel) < half
+            pts[m][inside] += shift[inside, None] * d
+            wds[m][inside] += shift[inside] * dw
+    return pts, wds
+
+
 def _track_from_net(net: sumolib.net.Net, net_file: Path, edges: list[str], name: str) -> Track:
-    """Assemble the closed road axis (edges + junction lanes) of a validated loop and build the Track."""
-    import numpy as np
+    """Assemble the closed road axis (edges + junction lanes) of a validated loop and build the Track.
 
-    parts: list[np.ndarray] = []
-    specs: list[tuple[float, str, bool, float, tuple[float, ...]]] = []
-    s_raw = 0.0
-    last: np.ndarray | None = None
+    Each stretch carries its width [m] per vertex (an edge: the sum of its lane widths; a junction: blended
+    linearly from the edge before to the edge after), its lanes' widths and vehicle-class permissions.
+    Jumps between stretches (lane counts that change) are blended by :func:`blend_jumps`.
+    """
+    raw: list[tuple[np.ndarray, np.ndarray, Piece]] = []
 
-    def add(points: np.ndarray, edge: str, internal: bool, speed: float, lane_lengths: tuple[float, ...]) -> None:
-        nonlocal s_raw, last
-        if last is not None and np.hypot(*(points[0] - last)) < 1e-6:
-            points = points[1:]
-        if len(points) == 0:
-            return
-        start = last if last is not None else points[0]
-        seq = np.vstack((start[None, :], points))
-        specs.append((s_raw, edge, internal, speed, lane_lengths))
-        s_raw += float(np.sum(np.hypot(*np.diff(seq, axis=0).T)))
-        parts.append(points)
-        last = points[-1]
+    def lane_info(edge: sumolib.net.edge.Edge) -> tuple[tuple[float, ...], tuple[frozenset[str], ...]]:
+        lanes = edge.getLanes()
+        return (tuple(ln.getWidth() for ln in lanes),
+                tuple(frozenset(getattr(ln, "_allowed", ()) or ()) for ln in lanes))
 
     widths, lane_counts = [], []
     for k, eid in enumerate(edges):
         edge = net.getEdge(eid)
         lanes = edge.getLanes()
-        widths.append(sum(ln.getWidth() for ln in lanes))
+        lw, allowed = lane_info(edge)
+        w = sum(lw)
+        widths.append(w)
         lane_counts.append(len(lanes))
-        add(mean_axis([ln.getShape() for ln in lanes]), eid, False, edge.getSpeed(),
-            tuple(ln.getLength() for ln in lanes))
+        axis = mean_axis([ln.getShape() for ln in lanes])
+        raw.append((axis, np.full(len(axis), w),
+                    Piece(0.0, 0.0, eid, False, edge.getSpeed(), tuple(ln.getLength() for ln in lanes), lw, allowed)))
         nxt = edges[(k + 1) % len(edges)]
         conns = [c for to, cs in edge.getOutgoing().items() if to.getID() == nxt for c in cs]
         vias = [c.getViaLaneID() for c in conns if c.getViaLaneID()]
         if vias:
+            nxt_edge = net.getEdge(nxt)
             shapes = [_lane_chain(net, v, nxt) for v in vias]
             speed = min(net.getLane(v).getSpeed() for v in vias)
-            nxt_lanes = net.getEdge(nxt).getLanes()
-            add(mean_axis(shapes), nxt, True, speed, tuple(0.0 for _ in nxt_lanes))
-    axis = np.vstack(parts)
+            via_axis = mean_axis(shapes)
+            w_next = sum(ln.getWidth() for ln in nxt_edge.getLanes())
+            c = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(via_axis, axis=0).T))))
+            frac = c / c[-1] if c[-1] > 0 else np.zeros(len(c))
+            nlw, nallowed = lane_info(nxt_edge)
+            raw.append((via_axis, w + frac * (w_next - w),
+                        Piece(0.0, 0.0, nxt, True, speed, tuple(0.0 for _ in nxt_edge.getLanes()), nlw, nallowed)))
+    parts, part_widths = blend_jumps([r[0] for r in raw], [r[1] for r in raw])
+    pts_out: list[np.ndarray] = []
+    w_out: list[np.ndarray] = []
+    specs: list[Piece] = []
+    s_raw = 0.0
+    last: np.ndarray | None = None
+    for points, wv, piece in zip(parts, part_widths, (r[2] for r in raw), strict=True):
+        if last is not None and np.hypot(*(points[0] - last)) < 1e-6:
+            points, wv = points[1:], wv[1:]
+        if len(points) == 0:
+            continue
+        start = last if last is not None else points[0]
+        seq = np.vstack((start[None, :], points))
+        specs.append(Piece(s_raw, s_raw, piece.edge, piece.internal, piece.speed, piece.lane_lengths,
+                           piece.lane_widths, piece.allowed))
+        s_raw += float(np.sum(np.hypot(*np.diff(seq, axis=0).T)))
+        pts_out.append(points)
+        w_out.append(wv)
+        last = points[-1]
+    axis = np.vstack(pts_out)
+    wall = np.concatenate(w_out)
     if np.hypot(*(axis[-1] - axis[0])) < 1e-6:
-        axis = axis[:-1]
-    return Track(name, net_file, tuple(edges), axis, specs, min(lane_counts), min(widths))
+        axis, wall = axis[:-1], wall[:-1]
+    uniform = bool(np.all(wall == wall[0]))
+    return Track(name, net_file, tuple(edges), axis, specs, min(lane_counts), min(widths),
+                 None if uniform else wall)
 
 
 @functools.lru_cache(maxsize=32)

@@ -179,7 +179,7 @@ class World:
         proj = tr.project(st.x, st.y, st.yaw, s_hint=self._s_prev)
         self._progress += tr.delta_s(self._s_prev, proj.s)
         self._s_prev = proj.s
-        half_w = 0.5 * tr.width
+        half_w = 0.5 * tr.width_at(proj.s)  # trackPos against the local borders
         track_pos = proj.e / half_w
         if self.range_finders:
             rays = tr.range_finders(st.x, st.y, st.yaw, self._angles, SENSOR_RANGE_M, s_hint=proj.s)
