@@ -16,14 +16,16 @@ from pathlib import Path
 import pandas as pd
 
 from agents.registry import ControllerContext, make_controller
+from cosim import rules
 from cosim.metrics import summarize
 from cosim.scenario import Scenario, load_scenario
 from cosim.session import SumoError
 from cosim.tracks import load_track
 from cosim.world import Snapshot, World
 
-LOST_TRACK_POS = 3.0  # |trackPos| beyond which the ego is lost (far off the road) and the run ends [-]
-BACKWARDS_S = 3.0  # facing backwards this long ends the run [s]
+RUN_END = rules.EVALUATION_END  # a run ends when the ego is lost: |trackPos| > 3 or 3 s facing backwards
+LOST_TRACK_POS = RUN_END.offroad_track_pos
+BACKWARDS_S = RUN_END.backwards_s
 
 
 @dataclass(frozen=True)
@@ -47,6 +49,7 @@ def _row(snap: Snapshot, components: dict[str, float]) -> dict[str, object]:
         "n_neighbours": len(snap.neighbours), "contact": ",".join(c.partners),
         "collision": snap.new_collision, "offroad": snap.offroad, "invalid_input": snap.invalid_input,
         "events": ";".join(snap.fired_events),
+        "reward": rules.paper_reward(snap.sensors.speed_x, snap.sensors.angle),
     }
     row.update(components)
     # the world's flag (a non-finite command) and the controller's (a non-finite input) both count
@@ -121,13 +124,12 @@ def run_episode(
     n_steps = int(round(scn.duration_s / scn.step_length_s))
     try:
         snap = world.reset()
-        backwards = 0.0
+        end = rules.EndTracker(RUN_END, scn.step_length_s)
         for _ in range(n_steps):
             cmd = ctrl.act(snap.sensors)
             snap = world.step(cmd.steer, cmd.accel)
             rows.append(_row(snap, cmd.components))
-            backwards = backwards + scn.step_length_s if math.cos(snap.sensors.angle) < 0 else 0.0
-            if abs(snap.sensors.track_pos) > LOST_TRACK_POS or backwards >= BACKWARDS_S:
+            if end.update(snap):
                 status = "lost"
                 break
     except SumoError as exc:
