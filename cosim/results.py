@@ -4,6 +4,12 @@
     r = results.load("runs/paper")
     r.by_scenario[["scenario", "controller", "collisions_per_run_mean", "collisions_per_run_ci95"]]
     tr = r.trace("paper_c_close_opponent", "fusion", 0)
+    all_fusion = r.traces(controller="fusion")          # every fusion run's trace, one frame
+    all_fusion.groupby(["scenario", "seed"])["speed"].mean()
+    tr.attrs["units"]["speed"]                          # 'm/s' (see TRACE_UNITS)
+
+Every trace carries its run keys (``scenario``, ``controller``, ``seed`` columns) and the unit of each column
+(``DataFrame.attrs["units"]``, from :data:`TRACE_UNITS`).
 
 Aggregates are over seeds, per (scenario, controller), over the runs that finished (status other than
 ``failed``). Each metric has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
@@ -29,6 +35,19 @@ METRICS: tuple[str, ...] = (
     "lat_dev_mean_m", "lat_dev_rms_m", "lat_dev_max_m", "heading_err_mean_rad", "speed_mean_mps",
     "min_gap_m", "min_ttc_s",
 )
+
+
+TRACE_UNITS: dict[str, str] = {
+    "time": "s", "x": "m", "y": "m", "yaw": "rad", "speed": "m/s", "vx": "m/s", "vy": "m/s", "s": "m",
+    "e": "m", "heading_error": "rad", "track_pos": "-", "progress_m": "m", "laps": "-", "steer": "-",
+    "accel": "-", "gear": "-", "rpm": "1/min", "nearest_gap_m": "m", "nearest_id": "", "ttc_s": "s",
+    "n_neighbours": "-", "contact": "", "collision": "bool", "offroad": "bool", "invalid_input": "bool",
+    "events": "", "reward": "-", "scenario": "", "controller": "", "seed": "",
+    "delta_l": "-", "tau_l": "-", "delta_f": "-", "tau_f": "-", "delta_p": "-", "tau_p": "-",
+    "alpha": "-", "beta": "-", "lam": "-",
+}
+"""Unit of each trace column ("-" dimensionless, "" a label); controllers may add further columns."""
+RUN_KEYS = ("scenario", "controller", "seed")
 
 
 def _t_quantile(n: int) -> float:
@@ -133,7 +152,27 @@ class Results:
         p = run_path(self.dir, scenario, controller, seed) / "trace.parquet"
         if not p.is_file():
             raise FileNotFoundError(f"{p}: no trace for {scenario}/{controller}/seed {seed}")
-        return pd.read_parquet(p)
+        tr = pd.read_parquet(p)
+        for key, value in zip(RUN_KEYS, (scenario, controller, int(seed)), strict=True):
+            tr.insert(RUN_KEYS.index(key), key, value)
+        tr.attrs["units"] = {c: TRACE_UNITS.get(c, "") for c in tr.columns}
+        return tr
+
+    def traces(self, scenario: str | None = None, controller: str | None = None,
+               seeds: list[int] | None = None) -> pd.DataFrame:
+        """The traces of every run with a trace that matches, concatenated (run keys in the first columns)."""
+        runs = self.runs(scenario, controller)
+        if seeds is not None:
+            runs = runs[runs["seed"].isin(list(seeds))]
+        frames = []
+        for scn, ctrl, seed in runs[list(RUN_KEYS)].itertuples(index=False):
+            if (run_path(self.dir, scn, ctrl, seed) / "trace.parquet").is_file():
+                frames.append(self.trace(scn, ctrl, seed))
+        if not frames:
+            return pd.DataFrame(columns=list(RUN_KEYS))
+        out = pd.concat(frames, ignore_index=True)
+        out.attrs["units"] = {c: TRACE_UNITS.get(c, "") for c in out.columns}
+        return out
 
     def collisions(self, scenario: str, controller: str, seed: int) -> pd.DataFrame:
         p = run_path(self.dir, scenario, controller, seed) / "collisions.parquet"
