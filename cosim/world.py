@@ -270,7 +270,7 @@ class World:
         readings = {x.name: x.measure(f) for x in self._others}
         return TorcsSensors(
             angle=proj.heading_error,
-            track_pos=proj.e / (0.5 * self.track.width),
+            track_pos=proj.e / (0.5 * self.track.width_at(proj.s)),  # against the local borders
             track=rays.get(RANGE_FINDERS.name, self._no_track),
             opponents=opponents,
             speed_x=st.vx * MPS_TO_KMH,
