@@ -70,5 +70,7 @@ def test_notebook_executes_outside_the_checkout(path: Path, tmp_path: Path, monk
     assert _images(nb) >= 1
     batch = out / ("paper_scenes" if path.stem.startswith("02") else "controllers")
     summary = pd.read_parquet(batch / "summary.parquet")
-    assert len(summary) >= 4 and (summary["status"] == "ok").all()
+    # every run finished ("lost" is an outcome: apf_tracking leaves the road in scenes b and c)
+    assert len(summary) >= 4 and summary["status"].isin(["ok", "lost"]).all(), summary["status"].value_counts()
+    assert (summary["status"] == "ok").sum() >= len(summary) // 2
     assert list(out.glob("*.png")), "no figure written to OUT"
