@@ -202,7 +202,7 @@ def execute_job(job: Job, out_dir: Path | str | None) -> tuple[dict[str, object]
     if fault:
         _inject(fault)
     t0 = time.perf_counter()
-    scn = load_scenario(job.scenario)
+    scn = load_scenario(job.scenario, seed=job.seed)  # the run seed samples the distributions
     t1 = time.perf_counter()
     res = run_episode(scn, job.controller, job.seed, duration_s=job.duration_s, policy_path=job.policy_path)
     t2 = time.perf_counter()

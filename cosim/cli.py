@@ -11,7 +11,6 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, cast
 
 import pandas as pd
 
@@ -60,16 +59,26 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from cosim.dynamics import VehicleParams
-    from cosim.scenario import check_against_track, load_scenario
-    from cosim.tracks import load_track
+    from cosim.variation import check_file
 
     for name in args.scenarios:
-        scn = load_scenario(name)
-        track = load_track(scn.track, scn.loop_edges)
-        p = VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle))  # validated by EgoSpec
-        check_against_track(scn, track, p.length, p.width)
-        print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {track.lanes} lanes)")
+        scn, track, n_varied = check_file(name)  # the nominal scenario and every range's extremes
+        varied = f", {n_varied} varied fields checked over their ranges" if n_varied else ""
+        print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {track.lanes} lanes{varied})")
+    return 0
+
+
+def cmd_freeze(args: argparse.Namespace) -> int:
+    from cosim.runner import check_writable
+    from cosim.variation import frozen_toml
+
+    text = frozen_toml(args.scenario, args.seed)
+    if args.out is None:
+        print(text, end="")
+        return 0
+    check_writable(Path(args.out).parent)
+    Path(args.out).write_text(text)
+    print(f"wrote {args.out}")
     return 0
 
 
@@ -97,6 +106,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check", help="validate scenario files against their tracks")
     p.add_argument("scenarios", nargs="+")
     p.set_defaults(func=cmd_check)
+    p = sub.add_parser("freeze", help="write the plain scenario that reproduces one sampled run")
+    p.add_argument("scenario", help="scenario name or .toml path (with distributions)")
+    p.add_argument("--seed", type=int, required=True, help="the run's seed (it samples the distributions)")
+    p.add_argument("--out", type=Path, default=None, help="output .toml (default: print it)")
+    p.set_defaults(func=cmd_freeze)
+    from cosim.search import add_search_command
+    add_search_command(sub)
     from agents.train import add_train_command
     add_train_command(sub)
     from cosim.batch import add_batch_commands

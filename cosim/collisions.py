@@ -150,6 +150,26 @@ class Contact:
     ttc_s: float
     rel_speeds: tuple[float, ...]
     gaps: tuple[float, ...] = ()
+    contact_types: tuple[str, ...] = ()  # one of CONTACT_TYPES per partner
+
+
+CONTACT_TYPES = ("ego_front", "ego_rear", "side")
+"""``ego_front``: the ego's front into the other's rear; ``ego_rear``: the other's front into the ego's rear;
+``side``: any contact on a flank (side-swipe, a cut-in's door into the ego's corner)."""
+
+
+def contact_type(fwd_m: float, left_m: float, ego_half_len: float, ego_half_wid: float,
+                 other_half_len: float, other_half_wid: float) -> str:
+    """Classify a contact by where the other's centre lies in the ego's frame (forward, left [m]).
+
+    The offsets are scaled by the reach of the two bodies along each axis (sum of half lengths, sum of half
+    widths): a larger longitudinal share is a front or rear contact, otherwise a side contact.
+    """
+    lon = abs(fwd_m) / max(ego_half_len + other_half_len, 1e-6)
+    lat = abs(left_m) / max(ego_half_wid + other_half_wid, 1e-6)
+    if lon >= lat:
+        return "ego_front" if fwd_m > 0 else "ego_rear"
+    return "side"
 
 
 def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact_margin_m: float = 10.0) -> Contact:
@@ -163,6 +183,7 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
     """
     partners: list[str] = []
     rel: list[float] = []
+    types: list[str] = []
     gaps: list[float] = []
     best_gap, best_id, ttc = NO_GAP_M, "", NO_TTC_S
     ex, ey = ego.x, ego.y
@@ -196,6 +217,8 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
             if gap <= 0.0:
                 partners.append(vid)
                 rel.append(hypot(rvx, rvy))
+                types.append(contact_type(eca * dx + esa * dy, eca * dy - esa * dx, ehl, ehw,
+                                          abs(0.5 * olen), abs(0.5 * owid)))
         else:
             gap = dist - reach
         gaps.append(gap)
@@ -206,18 +229,23 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
             t = gap / closing
             if t < ttc:
                 ttc = t
-    return Contact(tuple(partners), best_gap, best_id, ttc, tuple(rel), tuple(gaps))
+    return Contact(tuple(partners), best_gap, best_id, ttc, tuple(rel), tuple(gaps), tuple(types))
 
 
 @dataclass(frozen=True, slots=True)
 class CollisionEvent:
-    """One collision: partner id, start time [s], steps in contact, relative speed at first contact [m/s]."""
+    """One collision: partner id, start time [s], steps in contact, impact speed and contact type.
+
+    ``rel_speed_mps`` is the impact speed: the magnitude of the two bodies' relative velocity at the first
+    contact step [m/s]. ``contact_type`` is one of :data:`CONTACT_TYPES`, at the first contact step.
+    """
 
     partner: str
     time_s: float
     steps: int
     rel_speed_mps: float
     sumo_confirmed: bool
+    contact_type: str = ""
 
 
 @dataclass(frozen=True, slots=True)
@@ -244,6 +272,7 @@ class EventMonitor:
         self.sumo_reports += len(sumo_partners)
         new_col = False
         now = dict(zip(contact.partners, contact.rel_speeds, strict=True))
+        kinds = dict(zip(contact.partners, contact.contact_types, strict=False))
         for pid in list(self._open):
             if pid not in now:
                 self._close_collision(pid)
@@ -252,7 +281,7 @@ class EventMonitor:
                 self._open[pid][2] += 1
                 self._open[pid][4] = self._open[pid][4] or pid in sumo_partners
             else:
-                self._open[pid] = [pid, time_s, 1, rel, pid in sumo_partners]
+                self._open[pid] = [pid, time_s, 1, rel, pid in sumo_partners, kinds.get(pid, "")]
                 new_col = True
         off = abs(track_pos) > 1.0
         new_off = False
@@ -267,8 +296,8 @@ class EventMonitor:
         return new_col, new_off
 
     def _close_collision(self, pid: str) -> None:
-        p, t, n, rel, conf = self._open.pop(pid)
-        self.collisions.append(CollisionEvent(p, t, n, rel, conf))
+        p, t, n, rel, conf, kind = self._open.pop(pid)
+        self.collisions.append(CollisionEvent(p, t, n, rel, conf, kind))
 
     def _close_offroad(self) -> None:
         assert self._offroad is not None
@@ -291,3 +320,14 @@ class EventMonitor:
     @property
     def n_offroad(self) -> int:
         return len(self.offroads) + (self._offroad is not None)
+
+
+def collision_columns(events: list[CollisionEvent]) -> dict[str, float | int]:
+    """Summary columns of a run's collisions: ``impact_speed_max_mps`` (0 without a collision) and
+    ``collisions_<type>`` counts for each of :data:`CONTACT_TYPES`."""
+    out: dict[str, float | int] = {
+        "impact_speed_max_mps": max((e.rel_speed_mps for e in events), default=0.0)
+    }
+    for kind in CONTACT_TYPES:
+        out[f"collisions_{kind}"] = sum(e.contact_type == kind for e in events)
+    return out

@@ -16,10 +16,12 @@ from pathlib import Path
 import pandas as pd
 
 from agents.registry import ControllerContext, make_controller
+from cosim.collisions import collision_columns
 from cosim.metrics import summarize
 from cosim.scenario import Scenario, load_scenario
 from cosim.session import SumoError
 from cosim.tracks import load_track
+from cosim.variation import param_columns
 from cosim.world import Snapshot, World
 
 LOST_TRACK_POS = 3.0  # |trackPos| beyond which the ego is lost (far off the road) and the run ends [-]
@@ -103,8 +105,12 @@ def run_episode(
     A SUMO failure mid-run does not raise: the run's status becomes ``error`` with the reason, and the
     steps recorded so far are kept. Bad input (scenario, track, controller name) raises before SUMO starts.
     """
-    scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-    seed = scn.seed if seed is None else seed
+    if isinstance(scenario, Scenario):
+        scn = scenario
+        seed = scn.seed if seed is None else seed
+    else:  # the run's seed also samples the scenario's distributions (cosim.variation)
+        seed = load_scenario(scenario).seed if seed is None else seed
+        scn = load_scenario(scenario, seed=seed)
     if out is not None:
         check_writable(Path(out))  # before the run, not after it
     if duration_s is not None:
@@ -141,13 +147,16 @@ def run_episode(
         collisions=len(mon.collisions), offroad_events=len(mon.offroads),
         wall_time_s=time.perf_counter() - t0, sumo_collision_reports=mon.sumo_reports, error=error,
     )
+    summary.update(collision_columns(mon.collisions))
+    summary.update(param_columns(scn.params))
+    trace.attrs.update(scenario=scn.name, seed=int(seed), params=dict(scn.params))  # Parquet metadata
     collisions = pd.DataFrame(
         [
             {"partner": c.partner, "time_s": c.time_s, "steps": c.steps, "rel_speed_mps": c.rel_speed_mps,
-             "sumo_confirmed": c.sumo_confirmed}
+             "contact_type": c.contact_type, "sumo_confirmed": c.sumo_confirmed}
             for c in mon.collisions
         ],
-        columns=["partner", "time_s", "steps", "rel_speed_mps", "sumo_confirmed"],
+        columns=["partner", "time_s", "steps", "rel_speed_mps", "contact_type", "sumo_confirmed"],
     )
     result = EpisodeResult(trace, summary, collisions)
     if out is not None:

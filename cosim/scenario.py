@@ -113,6 +113,9 @@ class NamedVehicle(_Frozen):
     id: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")]
     ahead_m: FiniteFloat = Field(description="gap along the loop from the ego, negative = behind [m]")
     lane: Annotated[int, Field(ge=0)] = Field(default=1, description="lane index, 0 = rightmost")
+    lateral_offset_m: FiniteFloat = Field(
+        default=0.0, description="offset from the lane centre, + left [m] (needs the sublane model)"
+    )
     speed_mps: NonNegFloat = Field(default=10.0, description="initial and desired speed [m/s]")
     keep_speed: bool = Field(default=True, description="hold speed_mps as its maximum (a slow or stopped car)")
     lane_change: bool = Field(default=False, description="may change lanes on its own")
@@ -120,8 +123,9 @@ class NamedVehicle(_Frozen):
 
 class EventSpec(_Frozen):
     vehicle: str = Field(description="id of a named vehicle")
-    action: Literal["change_lane", "set_speed", "stop"] = Field(
-        description="change_lane (to lane), set_speed (to speed_mps within SUMO's limits), stop (brake to 0)"
+    action: Literal["change_lane", "set_speed", "stop", "brake"] = Field(
+        description="change_lane (to lane), set_speed (to speed_mps within SUMO's limits), stop (brake to 0), "
+        "brake (to speed_mps, default 0, at decel_mps2)"
     )
     at_s: NonNegFloat | None = Field(default=None, description="simulation time that triggers the event [s]")
     when_gap_m: NonNegFloat | None = Field(
@@ -130,6 +134,9 @@ class EventSpec(_Frozen):
     lane: Annotated[int, Field(ge=0)] | None = Field(default=None, description="target lane for change_lane")
     speed_mps: NonNegFloat | None = Field(default=None, description="target speed for set_speed [m/s]")
     duration_s: NonNegFloat = Field(default=2.0, description="time a change_lane holds the target lane [s]")
+    decel_mps2: Annotated[float, Field(gt=0, le=12.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="deceleration of a brake event [m/s^2] (at most 12)"
+    )
 
     @model_validator(mode="after")
     def _trigger_and_args(self) -> EventSpec:
@@ -139,6 +146,8 @@ class EventSpec(_Frozen):
             raise ValueError("change_lane needs lane")
         if self.action == "set_speed" and self.speed_mps is None:
             raise ValueError("set_speed needs speed_mps")
+        if (self.action == "brake") != (self.decel_mps2 is not None):
+            raise ValueError("decel_mps2 goes with action brake, and brake needs it")
         return self
 
 
@@ -179,6 +188,9 @@ class Scenario(_Frozen):
         default_factory=dict, description="controller name -> the bounds the regression suite asserts"
     )
     source: str = Field(default="", description="file the scenario was read from (set by the loader)")
+    params: dict[str, float | int] = Field(
+        default_factory=dict, description="path -> value of each varied field, as sampled (set by the loader)"
+    )
 
     @field_validator("duration_s")
     @classmethod
@@ -193,6 +205,10 @@ class Scenario(_Frozen):
         dup = {i for i in ids if ids.count(i) > 1}
         if dup:
             raise ValueError(f"vehicles: duplicate id {sorted(dup)[0]!r}")
+        for k, v in enumerate(self.vehicles):
+            if v.lateral_offset_m != 0.0 and self.sumo.lateral_resolution_m <= 0.0:
+                raise ValueError(f"vehicles[{k}].lateral_offset_m: needs the sublane model "
+                                 "([sumo] lateral_resolution_m > 0)")
         for k, ev in enumerate(self.events):
             if ev.vehicle not in ids:
                 raise ValueError(f"events[{k}].vehicle: {ev.vehicle!r} is not a named vehicle")
@@ -265,8 +281,33 @@ def read_toml(path: Path) -> dict:
         raise ScenarioError(path, "(syntax)", f"broken TOML: {exc}") from None
 
 
-def load_scenario(name_or_path: str | Path) -> Scenario:
-    """Load and validate a scenario file; a relative ``track`` path is taken relative to the file."""
+def load_scenario(name_or_path: str | Path, seed: int | None = None) -> Scenario:
+    """Load and validate a scenario file; a relative ``track`` path is taken relative to the file.
+
+    Fields given as distributions (:mod:`cosim.variation`) are sampled for ``seed``; without a seed they
+    take their nominal value (each distribution's centre).
+    """
+    from cosim.variation import VARIANT_SEP, sampled_data, split_variant
+
+    base, fixed = split_variant(name_or_path)  # "name@path=value,...": a sweep's grid point
+    path = resolve_scenario_path(base)
+    data = raw_scenario(path)
+    if "params" in data:
+        raise ScenarioError(path, "params", "set by the loader from the distributions, not in a file")
+    if fixed:
+        data["name"] = str(data["name"]) + VARIANT_SEP + str(name_or_path).rpartition(VARIANT_SEP)[2]
+    data = sampled_data(data, str(path), seed, fixed)
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        err = validation_to_error(path, exc)
+        if seed is not None and data.get("params"):
+            raise ScenarioError(path, err.field, f"{err.reason} (drawn for seed {seed})") from None
+        raise err from None
+
+
+def raw_scenario(name_or_path: str | Path) -> dict:
+    """The scenario file's TOML as a dict (distributions not yet sampled), ``name``/``track``/``source`` set."""
     path = resolve_scenario_path(name_or_path)
     data = read_toml(path)
     if "track" not in data and {"scenarios", "controllers"} <= set(data):
@@ -277,10 +318,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     if isinstance(track, str) and track.endswith(".net.xml") and not Path(track).is_absolute():
         data["track"] = str((path.parent / track).resolve())
     data["source"] = str(path)
-    try:
-        return Scenario.model_validate(data)
-    except ValidationError as exc:
-        raise validation_to_error(path, exc) from None
+    return data
 
 
 def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, vehicle_width_m: float) -> None:
@@ -303,7 +341,10 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
             raise ScenarioError(src, f"vehicles[{k}].lane", f"lane {v.lane} does not exist (track has {track.lanes})")
         if abs(v.ahead_m) >= track.length / 2:
             raise ScenarioError(src, f"vehicles[{k}].ahead_m", f"{v.ahead_m} m is more than half the loop")
-        lane_y = (v.lane + 0.5) * track.lane_width - track.width / 2
+        lane_y = (v.lane + 0.5) * track.lane_width - track.width / 2 + v.lateral_offset_m
+        if abs(v.lateral_offset_m) > track.lane_width / 2:
+            raise ScenarioError(src, f"vehicles[{k}].lateral_offset_m",
+                                f"{v.lateral_offset_m} m leaves its {track.lane_width:.2f} m lane")
         if abs(v.ahead_m) < vehicle_length_m and abs(lane_y - scn.ego.lateral_offset_m) < vehicle_width_m:
             raise ScenarioError(src, f"vehicles[{k}]", f"{v.id!r} is placed on top of the ego")
     _check_traffic_fits(scn, track, src)

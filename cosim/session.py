@@ -130,13 +130,16 @@ class SumoSession:
         for k in range(len(edges)):
             rot = " ".join(edges[k:] + edges[:k])
             routes.append(f'  <route id="loop{k}" edges="{rot}" repeat="{repeat}"/>')
+        # named cars placed off their lane centre keep that offset (sublane model; only then, so plain
+        # scenarios keep the vType they always had)
+        named_lat = ' latAlignment="arbitrary"' if any(v.lateral_offset_m for v in self.scenario.vehicles) else ""
         text = "\n".join(
             [
                 "<routes>",
                 f'  <vType id="{BG_TYPE}" vClass="passenger" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" sigma="{tr.sigma}" '
                 f'speedFactor="normc({tr.speed_factor},{tr.speed_dev},0.2,2.0)"/>',
                 f'  <vType id="{NAMED_TYPE}" vClass="passenger" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" '
-                'sigma="0" speedFactor="1"/>',
+                f'sigma="0" speedFactor="1"{named_lat}/>',
                 f'  <vType id="{EGO_TYPE}" vClass="passenger" length="{self.ego_length}" width="{self.ego_width}" '
                 'sigma="0" speedFactor="1" color="1,0,0"/>',
                 *routes,
@@ -213,9 +216,12 @@ class SumoSession:
         ego_s = scn.ego.start_s_m
         ego_lane = self.track.lane_at(scn.ego.lateral_offset_m)
 
-        def veh(vid: str, vtype: str, s: float, lane: int, length: float, speed: str, checks: bool) -> str:
+        def veh(vid: str, vtype: str, s: float, lane: int, length: float, speed: str, checks: bool,
+                lat_m: float = 0.0) -> str:
             route, pos, lane = self._place(s, lane, length)
             extra = "" if checks else ' insertionChecks="none"'
+            if lat_m:
+                extra += f' departPosLat="{lat_m:.3f}"'
             return (f'  <vehicle id="{vid}" type="{vtype}" route="{route}" depart="0" departPos="{pos:.2f}" '
                     f'departLane="{lane}" departSpeed="{speed}"{extra}/>')
 
@@ -223,7 +229,8 @@ class SumoSession:
         taken: list[tuple[float, int]] = [(ego_s, ego_lane)]
         for v in scn.vehicles:
             s = (ego_s + v.ahead_m) % self.track.length
-            out.append(veh(v.id, NAMED_TYPE, s, v.lane, OTHER_LENGTH_M, f"{v.speed_mps:.3f}", False))
+            out.append(veh(v.id, NAMED_TYPE, s, v.lane, OTHER_LENGTH_M, f"{v.speed_mps:.3f}", False,
+                           v.lateral_offset_m))
             taken.append((s, v.lane))
         for k, (s, lane) in enumerate(self._background_slots(taken)):
             out.append(veh(f"bg{k}", BG_TYPE, s, lane, OTHER_LENGTH_M, "max", True))
@@ -368,6 +375,13 @@ class SumoSession:
     def set_speed(self, vid: str, speed: float) -> None:
         """Hold ``speed`` [m/s]; SUMO reaches it within the vehicle's acceleration and braking limits."""
         self.ts.vehicle.setSpeed(vid, max(speed, 0.0))
+
+    def brake(self, vid: str, decel_mps2: float, speed: float = 0.0) -> None:
+        """Brake to ``speed`` [m/s] at ``decel_mps2`` [m/s^2] (its braking limit set to that deceleration)."""
+        v = self.ts.vehicle
+        v.setEmergencyDecel(vid, max(decel_mps2, 9.0))
+        v.setDecel(vid, decel_mps2)
+        v.setSpeed(vid, max(speed, 0.0))
 
     def close(self) -> None:
         """Close SUMO (safe to call twice) and remove the temporary route file."""

@@ -8,6 +8,12 @@ A suite file::
     seeds = "0-9"                                 # or [0, 3, 5], or "0,3,5-7", or 4
     duration_s = 30.0                             # optional: overrides every scenario's duration
 
+    [sweep]                                       # optional: a grid over scenario fields
+    "vehicles.slow.speed_mps" = [0, 5, 10]        # one variant per point (cartesian product of the keys)
+
+A sweep turns each scenario into one variant per grid point, named ``SCENARIO@path=value,...``; the swept
+values appear in the summary as ``param.<path>`` columns, so reports group by them.
+
 Scenario and controller names are checked when the suite is loaded (a missing scenario file, an unknown
 controller, an unknown key or a wrong type raise :class:`SuiteError`, one line "file: field: reason").
 """
@@ -22,7 +28,7 @@ from pathlib import Path
 from cosim.scenario import SCENARIO_DIR, ScenarioError, load_scenario, read_toml
 
 SUITE_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "suites"
-SUITE_KEYS = ("description", "scenarios", "controllers", "seeds", "duration_s")
+SUITE_KEYS = ("description", "scenarios", "controllers", "seeds", "duration_s", "sweep")
 
 
 class SuiteError(ScenarioError):
@@ -44,6 +50,7 @@ class Suite:
     duration_s: float | None = None
     description: str = ""
     source: str = ""
+    sweep: tuple[tuple[str, tuple[float | int, ...]], ...] = ()  # (field path, grid values) per swept key
 
     @property
     def n_runs(self) -> int:
@@ -116,9 +123,11 @@ def check_controllers(names: Iterable[str], *, source: str, field: str = "contro
 
 def check_scenarios(names: Iterable[str], *, source: str, field: str = "scenarios") -> None:
     """Every scenario must exist and load (a broken scenario file raises its own ScenarioError)."""
+    from cosim.variation import split_variant
+
     for i, name in enumerate(names):
-        p = Path(name)
-        path = p if (p.suffix == ".toml" or p.exists()) else SCENARIO_DIR / f"{name}.toml"
+        p = Path(split_variant(name)[0])
+        path = p if (p.suffix == ".toml" or p.exists()) else SCENARIO_DIR / f"{p}.toml"
         if not path.is_file():
             raise SuiteError(source, f"{field}[{i}]", f"unknown scenario {name!r} (no file {path})")
         load_scenario(path)
@@ -134,6 +143,8 @@ def suite_path(name_or_path: str | Path) -> Path:
 def is_suite(name_or_path: str | Path) -> bool:
     """True for a bundled suite name or a .toml file with a ``scenarios`` list (else it is a scenario)."""
     p = suite_path(name_or_path)
+    if p.is_dir():
+        return any(p.glob("*.toml"))  # a folder of scenarios (e.g. `cosim search`'s found/)
     if not p.is_file():
         return False
     if p.resolve().parent == SUITE_DIR.resolve():
@@ -161,6 +172,8 @@ def load_suite(name_or_path: str | Path, *, check_names: bool = True) -> Suite:
     """Load and validate a suite (a bundled name like ``paper`` or a path to a .toml file)."""
     path = suite_path(name_or_path)
     src = str(path)
+    if path.is_dir():
+        return folder_suite(path, check_names=check_names)
     if not path.is_file():
         known = ", ".join(sorted(p.stem for p in SUITE_DIR.glob("*.toml")))
         raise SuiteError(src, "(file)", f"no such suite (bundled suites: {known})")
@@ -190,7 +203,54 @@ def load_suite(name_or_path: str | Path, *, check_names: bool = True) -> Suite:
         str((path.parent / s).resolve()) if s.endswith(".toml") and not Path(s).is_absolute() else s
         for s in scenarios
     ]
+    sweep = _sweep(data.get("sweep"), src)
+    if sweep:
+        scenarios = expand_sweep(scenarios, sweep)
     if check_names:
         check_controllers(controllers, source=src)
         check_scenarios(scenarios, source=src)
-    return Suite(path.stem, tuple(scenarios), tuple(controllers), tuple(seeds), dur, desc, src)
+    return Suite(path.stem, tuple(scenarios), tuple(controllers), tuple(seeds), dur, desc, src, sweep)
+
+
+def _sweep(spec: object, src: str) -> tuple[tuple[str, tuple[float | int, ...]], ...]:
+    if spec is None:
+        return ()
+    if not isinstance(spec, dict) or not spec:
+        raise SuiteError(src, "sweep", f"expected a table of field path = [values] (got {spec!r})")
+    out = []
+    for key, vals in spec.items():
+        if not isinstance(vals, list) or not vals or not all(
+                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in vals):
+            raise SuiteError(src, f"sweep.{key}", f"expected a non-empty list of numbers (got {vals!r})")
+        out.append((str(key), tuple(vals)))
+    return tuple(out)
+
+
+def expand_sweep(scenarios: Sequence[str], sweep: Sequence[tuple[str, Sequence[float | int]]]) -> list[str]:
+    """One scenario reference per scenario and grid point (the cartesian product of the swept keys)."""
+    import itertools
+
+    from cosim.variation import variant_ref
+
+    keys = [k for k, _ in sweep]
+    return [variant_ref(s, dict(zip(keys, point, strict=True)))
+            for s in scenarios for point in itertools.product(*(v for _, v in sweep))]
+
+
+def folder_suite(folder: Path, *, check_names: bool = True) -> Suite:
+    """A folder of scenario files as a suite: every ``*.toml``, the controllers their ``[bounds]`` name
+    (what `cosim search` writes into found/), the seeds the files state."""
+    files = sorted(folder.glob("*.toml"))
+    controllers: list[str] = []
+    seeds: list[int] = []
+    for f in files:
+        scn = load_scenario(f)
+        controllers += [c for c in scn.bounds if c not in controllers]
+        seeds += [scn.seed] if scn.seed not in seeds else []
+    if not controllers:
+        raise SuiteError(folder, "controllers", "no scenario in the folder names a controller in [bounds.NAME]; "
+                         "give --controllers")
+    if check_names:
+        check_controllers(controllers, source=str(folder))
+    return Suite(folder.name, tuple(str(f) for f in files), tuple(controllers), tuple(sorted(seeds)),
+                 source=str(folder))

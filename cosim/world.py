@@ -256,6 +256,9 @@ class World:
             elif ev.action == "set_speed":
                 assert ev.speed_mps is not None
                 s.set_speed(ev.vehicle, ev.speed_mps)
+            elif ev.action == "brake":
+                assert ev.decel_mps2 is not None
+                s.brake(ev.vehicle, ev.decel_mps2, ev.speed_mps or 0.0)
             else:
                 s.set_speed(ev.vehicle, 0.0)
             fired.append(f"{ev.action}:{ev.vehicle}")

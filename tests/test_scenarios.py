@@ -1,4 +1,4 @@
-"""The scenario regression suite: every scenario of the ``paper`` and ``extended`` suites on real SUMO.
+"""The scenario regression suite: every scenario of the ``paper_nominal`` and ``extended_nominal`` suites on real SUMO.
 
 For each scenario, its controllers (fusion and sumo, plus those its ``[bounds]`` names) run with fixed seeds
 in one batch (2 worker processes). Three kinds of assertion:
@@ -30,8 +30,8 @@ pytestmark = pytest.mark.scenarios
 
 GOLDEN_DIR = Path(__file__).parent / "golden"
 SEEDS = (0, 1)
-PAPER = load_suite("paper").scenarios
-EXTENDED = load_suite("extended").scenarios
+PAPER = load_suite("paper_nominal").scenarios
+EXTENDED = load_suite("extended_nominal").scenarios
 # metric -> (absolute tolerance, relative tolerance); a value passes if within either
 TOLERANCES: dict[str, tuple[float, float]] = {
     "collisions": (0.0, 0.0),

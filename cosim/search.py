@@ -1,0 +1,347 @@
+"""``cosim search``: search a scenario's parameter ranges for failures of a controller (falsification).
+
+The search space is the scenario's distributions (:mod:`cosim.variation`): a uniform or a clipped normal
+gives its range, an unclipped normal mean +- 4 sd, an integer field an integer range, a choice a categorical
+parameter. Optuna proposes the values (TPE, CMA-ES, or random sampling as the baseline), each trial becomes a
+plain fixed scenario ``DIR/trials/tNNNNN.toml`` and runs through the batch machinery (:func:`cosim.batch.
+run_batch`: worker processes, crash isolation, ``DIR/runs/<run>/{trace,collisions,summary}.parquet``), in
+rounds of ``round_size`` trials. The study lives in ``DIR/study.db`` (SQLite: ``--resume`` continues it,
+``optuna-dashboard sqlite:///DIR/study.db`` shows it).
+
+Objectives (every one maximised: a higher score is a worse run for the controller):
+
+- ``collision``: the impact speed [m/s] of a run that collides, ``-min_gap_m`` of one that does not (so a
+  near miss scores close to 0); failure: at least one collision.
+- ``min_ttc``: ``-min_ttc_s``; failure: a time-to-collision below ``threshold`` (1.0 s) or a collision.
+- ``min_gap``: ``-min_gap_m``; failure: a gap below ``threshold`` (0.5 m) or a collision.
+- ``max_lat_dev``: ``lat_dev_max_m``; failure: beyond ``threshold`` (the half road width).
+- ``offroad``: off-road events plus ``lat_dev_max_m`` / half road width; failure: an off-road event or the
+  ego lost.
+
+Every failure is written as ``DIR/found/<scenario>_tNNNNN_<controller>.toml``, a plain scenario whose
+``[bounds.<controller>]`` states what it broke (so ``cosim batch DIR/found`` runs them as a suite of
+regression cases), and ``DIR/report.md`` shows the objective over trials, the failure rate, the failures'
+parameters and the closest calls.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from cosim.scenario import ScenarioError
+from cosim.variation import Distribution, Value
+
+OBJECTIVES = ("collision", "min_ttc", "min_gap", "max_lat_dev", "offroad")
+SAMPLERS = ("tpe", "cmaes", "random")
+DEFAULT_THRESHOLDS = {"min_ttc": 1.0, "min_gap": 0.5}  # [s], [m]; max_lat_dev/offroad: the half road width
+STUDY_FILE = "study.db"
+
+
+@dataclass(frozen=True)
+class SearchConfig:
+    """One search: what to vary (``scenario``), for whom, how many runs, with which sampler and objective."""
+
+    scenario: str
+    controller: str
+    budget: int
+    out: Path
+    sampler: str = "tpe"
+    objective: str = "collision"
+    workers: int = 1
+    resume: bool = False
+    seed: int | None = None  # the SUMO seed of every trial (default: the scenario's) and the sampler's seed
+    duration_s: float | None = None
+    threshold: float | None = None
+    round_size: int | None = None  # trials per batch round (default: 4 x workers)
+    policy_path: str | None = None
+    progress: bool = True
+
+
+def score(row: dict[str, Any], objective: str, threshold: float) -> tuple[float, bool]:
+    """(objective value to maximise, failure?) of one run's summary row."""
+    collisions = int(row.get("collisions") or 0)
+    gap = float(row.get("min_gap_m", math.nan))
+    gap = 200.0 if not math.isfinite(gap) else gap
+    if objective == "collision":
+        impact = float(row.get("impact_speed_max_mps") or 0.0)
+        return (impact if collisions else -gap), collisions > 0
+    if objective == "min_ttc":
+        ttc = min(float(row.get("min_ttc_s", 1e9)), 1e3)
+        return -ttc, ttc < threshold or collisions > 0
+    if objective == "min_gap":
+        return -gap, gap < threshold or collisions > 0
+    lat = float(row.get("lat_dev_max_m") or 0.0)
+    if objective == "max_lat_dev":
+        return lat, lat > threshold
+    off = int(row.get("offroad_events") or 0)
+    return off + lat / threshold, off > 0 or row.get("status") == "lost"
+
+
+def _space(dists: list[Distribution]) -> dict[str, Any]:
+    import optuna.distributions as od
+
+    out: dict[str, Any] = {}
+    for d in dists:
+        if d.kind == "choice":
+            out[d.path] = od.CategoricalDistribution(list(d.args))
+        elif d.integer:
+            lo, hi = d.bounds
+            out[d.path] = od.IntDistribution(math.ceil(lo), math.floor(hi))
+        else:
+            lo, hi = d.bounds
+            out[d.path] = od.FloatDistribution(lo, hi) if hi > lo else od.CategoricalDistribution([lo])
+    return out
+
+
+def _sampler(name: str, seed: int) -> Any:
+    import optuna
+
+    if name == "tpe":
+        return optuna.samplers.TPESampler(seed=seed, constant_liar=True, n_startup_trials=10)
+    if name == "cmaes":
+        return optuna.samplers.CmaEsSampler(seed=seed, n_startup_trials=5, warn_independent_sampling=False)
+    return optuna.samplers.RandomSampler(seed=seed)
+
+
+def _bounds_broken(objective: str, threshold: float) -> dict[str, Value]:
+    if objective == "max_lat_dev":
+        return {"max_lat_dev_m": threshold}
+    if objective == "offroad":
+        return {"max_offroad_events": 0}
+    return {"max_collisions": 0}
+
+
+def run_search(cfg: SearchConfig) -> pd.DataFrame:
+    """Run (or resume) a search; returns one row per finished trial (its parameters and outcome)."""
+    import optuna
+    import tomli_w
+
+    from cosim.batch import Job, collect_summary, make_jobs, run_batch, run_dir
+    from cosim.runner import check_writable, write_parquet_atomic
+    from cosim.scenario import load_scenario, raw_scenario, resolve_scenario_path
+    from cosim.suites import check_controllers
+    from cosim.tracks import load_track
+    from cosim.variation import find_distributions, scenario_toml
+
+    if cfg.objective not in OBJECTIVES:
+        raise ScenarioError("--objective", "objective", f"unknown {cfg.objective!r}; known: {', '.join(OBJECTIVES)}")
+    if cfg.sampler not in SAMPLERS:
+        raise ScenarioError("--sampler", "sampler", f"unknown {cfg.sampler!r}; known: {', '.join(SAMPLERS)}")
+    if cfg.budget < 1:
+        raise ScenarioError("--budget", "budget", f"needs at least 1 run (got {cfg.budget})")
+    check_controllers([cfg.controller], source="--controller", field="controller")
+    path = resolve_scenario_path(cfg.scenario)
+    nominal = load_scenario(path)
+    raw = raw_scenario(path)
+    dists = find_distributions(raw, str(path))
+    if not dists:
+        raise ScenarioError(path, "(distributions)", "nothing to search: the scenario has no distributions")
+    track = load_track(nominal.track, nominal.loop_edges)
+    threshold = cfg.threshold if cfg.threshold is not None else DEFAULT_THRESHOLDS.get(cfg.objective, track.width / 2)
+    seed = nominal.seed if cfg.seed is None else cfg.seed
+    out = Path(cfg.out)
+    db = out / STUDY_FILE
+    if db.exists() and not cfg.resume:
+        raise ScenarioError(out, "--out", f"holds a search already ({db}); give --resume to continue it")
+    check_writable(out)
+    for sub in ("trials", "found"):
+        (out / sub).mkdir(exist_ok=True)
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    study = optuna.create_study(
+        study_name=f"{nominal.name}__{cfg.controller}__{cfg.objective}", storage=f"sqlite:///{db}",
+        direction="maximize", sampler=_sampler(cfg.sampler, seed), load_if_exists=True,
+    )
+    study.set_user_attr("scenario", str(path))
+    study.set_user_attr("controller", cfg.controller)
+    study.set_user_attr("objective", cfg.objective)
+    study.set_user_attr("sampler", cfg.sampler)
+    space = _space(dists)
+    round_size = cfg.round_size or max(4, 4 * cfg.workers)
+    state = optuna.trial.TrialState
+
+    def trial_file(number: int) -> Path:
+        return out / "trials" / f"t{number:05d}.toml"
+
+    def finish(trials: list[Any]) -> None:
+        """Run the trials' scenarios (runs already finished are skipped) and tell the study."""
+        files = [str(trial_file(t.number)) for t in trials]
+        jobs: list[Job] = make_jobs(files, [cfg.controller], [seed], duration_s=cfg.duration_s,
+                                    policy_path=cfg.policy_path)
+        summary = run_batch(jobs, out, workers=cfg.workers, resume=True, progress=False)
+        rows = {str(r["scenario"]): r for r in summary.to_dict("records")}
+        for t, job in zip(trials, jobs, strict=True):
+            row = rows.get(job.scenario_name)
+            if row is None or row.get("status") in ("failed", "error"):
+                study.tell(t, state=state.FAIL)
+                continue
+            value, failed = score(row, cfg.objective, threshold)
+            for key in ("collisions", "impact_speed_max_mps", "min_gap_m", "min_ttc_s", "lat_dev_max_m",
+                        "offroad_events", "status"):
+                v = row.get(key)
+                t.set_user_attr(key, v if isinstance(v, str) else float(v))
+            t.set_user_attr("failed", bool(failed))
+            t.set_user_attr("run", str(run_dir(out, job)))
+            study.tell(t, value)
+            if failed:
+                found = out / "found" / f"{nominal.name}_t{t.number:05d}_{cfg.controller}.toml"
+                text = trial_file(t.number).read_text()
+                bounds = tomli_w.dumps({"bounds": {cfg.controller: _bounds_broken(cfg.objective, threshold)}})
+                found.write_text(
+                    f"# found by cosim search ({cfg.sampler}, objective {cfg.objective}): {cfg.controller} "
+                    f"fails here, {cfg.objective} = {value:.3f}\n" + text.split("\n[bounds", 1)[0].rstrip()
+                    + "\n\n# what the controller should achieve here (it did not when this was found)\n" + bounds)
+
+    # a resumed search first finishes the trials an interrupted run had asked but not told
+    stale = [t for t in study.get_trials(deepcopy=False, states=(state.RUNNING,)) if trial_file(t.number).is_file()]
+    if stale:
+        finish([optuna.trial.Trial(study, t._trial_id) for t in stale])
+    while True:
+        done = len(study.get_trials(deepcopy=False, states=(state.COMPLETE, state.FAIL)))
+        left = cfg.budget - done
+        if left <= 0:
+            break
+        batch = [study.ask(space) for _ in range(min(round_size, left))]
+        for t in batch:
+            values = {k: t.params[k] for k in space}
+            raw_t = dict(raw)
+            raw_t["description"] = (f"search trial {t.number} of {nominal.name} for {cfg.controller}: "
+                                    + str(raw.get("description", "")))
+            trial_file(t.number).write_text(scenario_toml(raw_t, values, seed, f"{path.name} trial {t.number}",
+                                                          tomli_w.dumps))
+        finish(batch)
+        if cfg.progress:
+            n_fail = sum(bool(t.user_attrs.get("failed")) for t in study.get_trials(deepcopy=False))
+            print(f"search: {done + len(batch)}/{cfg.budget} runs, {n_fail} failures", file=sys.stderr)
+    trials = trials_frame(study)
+    all_jobs = make_jobs(sorted(str(p) for p in (out / "trials").glob("t*.toml")), [cfg.controller], [seed],
+                         duration_s=cfg.duration_s, validate=False)
+    write_parquet_atomic(collect_summary(out, all_jobs), out / "summary.parquet")
+    trials.to_csv(out / "trials.csv", index=False)
+    write_search_report(out, trials, cfg, nominal.name, threshold)
+    return trials
+
+
+def trials_frame(study: Any) -> pd.DataFrame:
+    """One row per finished trial: number, state, value, ``param.<path>`` and the outcome attributes."""
+    rows = []
+    for t in study.get_trials(deepcopy=False):
+        if t.state.name not in ("COMPLETE", "FAIL"):
+            continue
+        row: dict[str, Any] = {"trial": t.number, "state": t.state.name, "value": t.value}
+        row.update({f"param.{k}": v for k, v in t.params.items()})
+        row.update(t.user_attrs)
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    if len(df) and "failed" in df:
+        df["failed"] = df["failed"].fillna(False).astype(bool)
+    return df.sort_values("trial").reset_index(drop=True) if len(df) else df
+
+
+def write_search_report(out: Path, trials: pd.DataFrame, cfg: SearchConfig, name: str, threshold: float) -> Path:
+    """``DIR/report.md`` with ``DIR/plots/search_objective.png`` and ``search_params.png``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plots = out / "plots"
+    plots.mkdir(exist_ok=True)
+    ok = trials[trials["state"] == "COMPLETE"] if len(trials) else trials
+    failed = ok[ok["failed"]] if len(ok) and "failed" in ok else ok.iloc[0:0]
+    lines = [f"# Search: {name} x {cfg.controller}", "",
+             f"Sampler `{cfg.sampler}`, objective `{cfg.objective}` (maximised; failure threshold {threshold:g}), "
+             f"{len(trials)} runs ({len(ok)} complete).", ""]
+    if len(ok):
+        first = int(failed["trial"].min()) + 1 if len(failed) else None
+        lines += [f"- failures: **{len(failed)} of {len(ok)}** runs ({100 * len(failed) / len(ok):.1f} %)",
+                  f"- first failure after **{first}** runs" if first else "- no failure found",
+                  f"- best objective: {ok['value'].max():.3f} (trial {int(ok.loc[ok['value'].idxmax(), 'trial'])})",
+                  ""]
+        fig, ax = plt.subplots(figsize=(7, 3.2))
+        ax.scatter(ok["trial"], ok["value"], s=10, c=["tab:red" if f else "tab:blue" for f in ok["failed"]])
+        ax.plot(ok["trial"], ok["value"].cummax(), color="k", lw=1, label="best so far")
+        ax.set_xlabel("trial")
+        ax.set_ylabel(cfg.objective)
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(plots / "search_objective.png", dpi=110)
+        plt.close(fig)
+        lines += ["![objective over trials](plots/search_objective.png)", ""]
+        pcols = [c for c in ok.columns if c.startswith("param.")]
+        num = [c for c in pcols if pd.api.types.is_numeric_dtype(ok[c])]
+        if num:
+            fig, axes = plt.subplots(1, len(num), figsize=(max(3.0 * len(num), 4), 3), squeeze=False)
+            for ax, c in zip(axes[0], num, strict=True):
+                ax.scatter(ok[c], ok["value"], s=8, c=["tab:red" if f else "tab:blue" for f in ok["failed"]])
+                ax.set_xlabel(c.removeprefix("param."), fontsize=8)
+            axes[0][0].set_ylabel(cfg.objective)
+            fig.suptitle("parameters of every run (red: failure)", fontsize=9)
+            fig.tight_layout()
+            fig.savefig(plots / "search_params.png", dpi=110)
+            plt.close(fig)
+            lines += ["![failures' parameters](plots/search_params.png)", ""]
+        show = ["trial", "value", *pcols, "collisions", "impact_speed_max_mps", "min_gap_m", "min_ttc_s"]
+        show = [c for c in show if c in ok.columns]
+        if len(failed):
+            lines += ["## Failures (scenarios in `found/`)", "", _md(failed[show].head(30)), ""]
+        lines += ["## Closest calls (highest objective without a failure)", "",
+                  _md(ok[~ok["failed"]].nlargest(5, "value")[show]), ""]
+    path = out / "report.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def _md(df: pd.DataFrame) -> str:
+    def fmt(v: object) -> str:
+        return f"{v:.3g}" if isinstance(v, float) else str(v)
+
+    head = "| " + " | ".join(c.removeprefix("param.") for c in df.columns) + " |"
+    sep = "|" + "---|" * len(df.columns)
+    body = ["| " + " | ".join(fmt(v) for v in r) + " |" for r in df.itertuples(index=False)]
+    return "\n".join([head, sep, *body])
+
+
+def cmd_search(args: argparse.Namespace) -> int:
+    cfg = SearchConfig(
+        scenario=args.scenario, controller=args.controller, budget=args.budget, out=args.out,
+        sampler=args.sampler, objective=args.objective, workers=args.workers, resume=args.resume,
+        seed=args.seed, duration_s=args.duration, threshold=args.threshold, round_size=args.round_size,
+        policy_path=args.policy,
+    )
+    trials = run_search(cfg)
+    n_fail = int(trials["failed"].sum()) if len(trials) and "failed" in trials else 0
+    print(f"wrote {Path(args.out) / 'report.md'}: {len(trials)} runs, {n_fail} failures "
+          f"({len(list((Path(args.out) / 'found').glob('*.toml')))} scenarios in {Path(args.out) / 'found'})")
+    return 0
+
+
+def add_search_command(sub: argparse._SubParsersAction) -> None:
+    """Register ``cosim search``."""
+    p = sub.add_parser("search", help="search a scenario's parameter ranges for failures of a controller",
+                       description=__doc__.splitlines()[0] if __doc__ else None)
+    p.add_argument("scenario", help="scenario with distributions (name or .toml path)")
+    p.add_argument("--controller", required=True)
+    p.add_argument("--budget", type=int, required=True, help="number of runs (trials)")
+    p.add_argument("--out", type=Path, required=True, help="output folder (study.db, trials/, found/, runs/)")
+    p.add_argument("--sampler", choices=SAMPLERS, default="tpe", help="tpe, cmaes, or random (the baseline)")
+    p.add_argument("--objective", choices=OBJECTIVES, default="collision")
+    p.add_argument("--threshold", type=float, default=None, help="failure threshold of min_ttc [s], min_gap "
+                   "[m], max_lat_dev/offroad [m] (defaults 1.0 s, 0.5 m, half the road width)")
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--round-size", type=int, default=None, help="trials per batch round (default 4 x workers)")
+    p.add_argument("--seed", type=int, default=None, help="SUMO seed of every trial and the sampler's seed")
+    p.add_argument("--duration", type=float, default=None, help="override the scenario's duration [s]")
+    p.add_argument("--policy", default=None, help="DDPG checkpoint for fusion/ddpg")
+    p.add_argument("--resume", action="store_true", help="continue the search in --out up to --budget runs")
+    p.set_defaults(func=cmd_search)
+
+
+__all__ = ["OBJECTIVES", "SAMPLERS", "SearchConfig", "add_search_command", "run_search", "score"]
