@@ -222,7 +222,7 @@ def find_distributions(data: dict, src: str = "") -> list[Distribution]:
     out: list[Distribution] = []
     for path, section, key, container, idx in _slots(data):
         v = container[idx]
-        if _is_distribution(v):
+        if isinstance(v, dict) and not _is_link(v):  # a table where a number goes: a distribution
             out.append(_parse(src, path, v, _integer_field(section, key)))
     return out
 

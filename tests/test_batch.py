@@ -202,9 +202,11 @@ def test_bundled_suites() -> None:
     smoke = load_suite("smoke")
     assert smoke.scenarios == ("oval_traffic30",) and smoke.controllers == ("tracking", "sumo")
     assert smoke.seeds == (0, 1) and smoke.duration_s == 30.0 and smoke.n_runs == 4
-    paper = load_suite(SUITE_DIR / "paper.toml", check_names=False)  # its scenarios come from another issue
+    paper = load_suite(SUITE_DIR / "paper_nominal.toml", check_names=False)  # the fixed Figure 5 scenes
     assert paper.scenarios == ("paper_a_empty_curve", "paper_b_far_opponent", "paper_c_close_opponent",
                                "paper_d_curve_two_opponents")
+    varied = load_suite(SUITE_DIR / "paper.toml", check_names=False)  # the same scenes with ranges
+    assert varied.scenarios == tuple(f"{s}_varied" for s in paper.scenarios)
     assert paper.controllers == ("fusion", "ddpg", "apf_tracking", "tracking", "sumo")
     assert paper.seeds == tuple(range(10))
 

@@ -103,6 +103,22 @@ def test_a_range_leaving_the_track_is_a_check_error_naming_the_field(
     assert err.count("\n") == 1
 
 
+@pytest.mark.parametrize(("old", "new", "named", "words"), [
+    ("speed_mps = { uniform = [10.0, 15.0] }", "speed_mps = { uniform = [15.0, 10.0] }", "ego.speed_mps", "a <= b"),
+    ("speed_mps = { uniform = [10.0, 15.0] }", "speed_mps = { gauss = [1, 2] }", "ego.speed_mps", "a distribution"),
+    ("speed_mps = { uniform = [10.0, 15.0] }", "speed_mps = { normal = [10.0, -1.0] }", "ego.speed_mps", "sd >= 0"),
+    ("duration_s = 7.0", "duration_s = { uniform = [5.0, 9.0] }", "duration_s", "not here"),
+    ("lane = { choice = [1] }", "lane = { choice = [1.5] }", "vehicles.target.lane", "integers"),
+    ('{ same_as = "ego.speed_mps" }', '{ same_as = "ego.nothing" }', "ego.target_speed_mps", "same_as"),
+])
+def test_a_malformed_distribution_is_one_line_naming_the_field(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], old: str, new: str, named: str, words: str) -> None:
+    p = _write(tmp_path, "bad.toml", STOPPED_TARGET.replace(old, new))
+    assert main(["check", str(p)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"cosim: error: {p}: {named}: ") and words in err and err.count("\n") == 1, err
+
+
 def test_check_accepts_the_bundled_ranges(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["check", "ncap_ccrs", "ncap_cut_out", "paper_c_close_opponent_varied"]) == 0
     assert "varied fields checked" in capsys.readouterr().out
