@@ -17,8 +17,8 @@ import numpy as np
 
 from agents.apf import PAPER_APF, APFParams, apf_exact, apf_paper
 from agents.base import NOTHING_EXTRA, Command, Controller, Requirements
-from agents.ddpg import CheckpointError, DDPGController, load_checkpoint
 from agents.fusion import PAPER_WEIGHTS, FusionWeights, fuse
+from agents.inference import CheckpointError, DDPGController, load_actor
 from agents.registry import ControllerContext, register
 from agents.tracking import PAPER_TRACKING, PathTrackingController
 from cosim.observation import observation_vector, sensors_for_layout
@@ -33,7 +33,8 @@ def load_policy(path: str | Path | None = None) -> DDPGController:
     """The DDPG controller of a checkpoint (default: the shipped policy), its observation built to match.
 
     The sensors come from the checkpoint's ``obs_layout`` (e.g. focus rays when it lists ``focus_0..4``),
-    and the controller requires exactly those, so the world measures them.
+    and the controller requires exactly those, so the world measures them. The weights come from the
+    checkpoint's numpy sidecar when it matches (no torch import; see :mod:`agents.inference`).
     """
     path = Path(path) if path else DEFAULT_POLICY
     if not path.exists():
@@ -41,7 +42,7 @@ def load_policy(path: str | Path | None = None) -> DDPGController:
     if path.is_dir():
         raise CheckpointError(f"{path}: is a directory, not a checkpoint file")
     try:
-        policy, meta = load_checkpoint(path)
+        policy, meta = load_actor(path)
     except CheckpointError as exc:
         raise CheckpointError(_short_reason(path, str(exc))) from None
     try:

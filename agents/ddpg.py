@@ -20,10 +20,11 @@ Architecture: the critic takes the action at its *second* layer, as in the DDPG 
 (``h1 = relu(W1 s)``, ``h2 = relu(W2 [h1, a])``, ``Q = W3 h2``). Hidden layers use PyTorch's default init
 (uniform +-1/sqrt(fan_in), the DDPG paper's), final layers uniform +-3e-3.
 
-:class:`ActorInference` is a numpy forward pass of the actor for per-step control (float32, preallocated
-buffers; a few microseconds per call). Checkpoints (:func:`save_checkpoint` / :func:`load_checkpoint`) are a
-plain dict of state_dicts + metadata written with ``torch.save`` atomically and read with
-``weights_only=True``; every mismatch raises :class:`CheckpointError` naming the file and what differs.
+:class:`~agents.inference.ActorInference` is a numpy forward pass of the actor for per-step control, in a
+module of its own that never imports torch (workers drive with it). Checkpoints (:func:`save_checkpoint` /
+:func:`load_checkpoint`) are a plain dict of state_dicts + metadata written with ``torch.save`` atomically
+and read with ``weights_only=True``; every mismatch raises :class:`CheckpointError` naming the file and what differs.
+Each save also writes the actor's numpy sidecar ``NAME.npz`` (:func:`agents.inference.write_sidecar`).
 """
 
 from __future__ import annotations
@@ -32,9 +33,8 @@ import dataclasses
 import math
 import os
 import tempfile
-import time
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -42,9 +42,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from agents.base import DEFAULT_REQUIREMENTS, Command, Requirements
-from cosim import __version__ as CODE_VERSION
-from cosim.sensors import TorcsSensors
+from agents.inference import ActorInference, CheckpointError, CheckpointMetadata, write_sidecar
+from agents.inference import DDPGController as DDPGController  # torch-free (agents.inference), re-exported
 
 CHECKPOINT_FORMAT = 1
 ACTION_NAMES: tuple[str, ...] = ("steer", "accel")
@@ -237,57 +236,6 @@ def actor_loss(actor: Actor, critic: Critic, obs: torch.Tensor) -> torch.Tensor:
     return -critic(obs, actor(obs)).mean()
 
 
-# --------------------------------------------------------------------------------------------- inference
-class ActorInference:
-    """Numpy forward pass of :class:`Actor`: ``tanh(W3 relu(W2 relu(W1 x + b1) + b2) + b3)``.
-
-    ``from_actor(actor, copy=False)`` shares memory with the torch parameters (always up to date while the
-    learner trains in place); the default copies.
-    """
-
-    def __init__(self, w1: np.ndarray, b1: np.ndarray, w2: np.ndarray, b2: np.ndarray, w3: np.ndarray,
-                 b3: np.ndarray) -> None:
-        # w_k are (out, in) as in torch; x @ w.T uses BLAS on the transposed view without copying.
-        self.w1t, self.w2t, self.w3t = w1.T, w2.T, w3.T
-        self.b1, self.b2, self.b3 = b1, b2, b3
-        self.obs_dim = w1.shape[1]
-        self.action_dim = w3.shape[0]
-        self._x = np.zeros(self.obs_dim, dtype=np.float32)
-        self._h1 = np.zeros(w1.shape[0], dtype=np.float32)
-        self._h2 = np.zeros(w2.shape[0], dtype=np.float32)
-        self._out = np.zeros(self.action_dim, dtype=np.float32)
-
-    @classmethod
-    def from_actor(cls, actor: Actor, copy: bool = True) -> ActorInference:
-        def arr(t: torch.Tensor) -> np.ndarray:
-            a = t.detach().cpu().numpy()
-            return np.array(a, dtype=np.float32, copy=True) if copy else a
-
-        return cls(arr(actor.fc1.weight), arr(actor.fc1.bias), arr(actor.fc2.weight), arr(actor.fc2.bias),
-                   arr(actor.mu.weight), arr(actor.mu.bias))
-
-    def __call__(self, obs: np.ndarray) -> np.ndarray:
-        """One observation (obs_dim,) -> action (action_dim,) float32 in [-1, 1] (a fresh array)."""
-        x = self._x
-        x[:] = obs
-        h1 = np.dot(x, self.w1t, out=self._h1)
-        h1 += self.b1
-        np.maximum(h1, 0.0, out=h1)
-        h2 = np.dot(h1, self.w2t, out=self._h2)
-        h2 += self.b2
-        np.maximum(h2, 0.0, out=h2)
-        out = np.dot(h2, self.w3t, out=self._out)
-        out += self.b3
-        return np.tanh(out)
-
-    def batch(self, obs: np.ndarray) -> np.ndarray:
-        """(N, obs_dim) -> (N, action_dim)."""
-        x = np.asarray(obs, dtype=np.float32)
-        h = np.maximum(x @ self.w1t + self.b1, 0.0)
-        h = np.maximum(h @ self.w2t + self.b2, 0.0)
-        return np.tanh(h @ self.w3t + self.b3)
-
-
 # --------------------------------------------------------------------------------------------- learner
 class DDPG:
     """The DDPG learner: networks, targets, optimisers, replay buffer and OU noise."""
@@ -365,38 +313,6 @@ class DDPG:
 
 
 # --------------------------------------------------------------------------------------------- checkpoints
-class CheckpointError(ValueError):
-    """A checkpoint cannot be used: missing, unreadable, incomplete, or not matching what the caller expects."""
-
-
-@dataclass(frozen=True)
-class CheckpointMetadata:
-    """What a policy was trained on: the observation layout and scaling it expects, and how it was trained."""
-
-    obs_layout: tuple[str, ...]
-    obs_normalisation: dict[str, float] = field(default_factory=dict)
-    hyperparameters: dict[str, Any] = field(default_factory=dict)
-    training_track: str = ""
-    seed: int = 0
-    steps: int = 0
-    code_version: str = CODE_VERSION
-    created: str = field(default_factory=lambda: time.strftime("%Y-%m-%dT%H:%M:%S%z"))
-    extra: dict[str, Any] = field(default_factory=dict)
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "obs_layout", tuple(str(n) for n in self.obs_layout))
-
-    def to_dict(self) -> dict[str, Any]:
-        d = dataclasses.asdict(self)
-        d["obs_layout"] = list(self.obs_layout)
-        return d
-
-    @classmethod
-    def from_dict(cls, d: Mapping[str, Any]) -> CheckpointMetadata:
-        known = {f.name for f in dataclasses.fields(cls)}
-        return cls(**{k: v for k, v in d.items() if k in known})
-
-
 _REQUIRED_KEYS = ("format", "kind", "metadata", "config", "actor")
 
 
@@ -452,6 +368,7 @@ def save_checkpoint(path: str | os.PathLike[str], learner_or_actor: DDPG | Actor
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+    write_sidecar(path, ActorInference.from_actor(actor), meta)  # inference without torch
     return path
 
 
@@ -553,42 +470,3 @@ def load_learner(path: str | os.PathLike[str], expected_obs_layout: tuple[str, .
     learner.critic_opt.load_state_dict(payload["critic_opt"])
     learner.updates = int(payload.get("updates", 0))
     return learner, meta
-
-
-# --------------------------------------------------------------------------------------------- controller
-class DDPGController:
-    """The DDPG policy as a :class:`~agents.base.Controller`: ``obs_fn(sensors)`` -> actor -> (delta_l, tau_l).
-
-    ``obs_fn`` builds the normalised observation vector in the checkpoint's layout (e.g.
-    ``lambda s: cosim.observation.observation_vector(s, sensors)``), and ``requirements`` lists the sensors
-    it reads (default: the 19 range finders). Non-finite observation entries are replaced by 0 and flagged
-    ``invalid_obs``.
-    """
-
-    name = "ddpg"
-
-    def __init__(self, policy: ActorInference | Callable[[np.ndarray], np.ndarray],
-                 obs_fn: Callable[[TorcsSensors], np.ndarray],
-                 requirements: Requirements = DEFAULT_REQUIREMENTS) -> None:
-        self.policy = policy
-        self.obs_fn = obs_fn
-        self.requirements = requirements
-
-    @classmethod
-    def from_checkpoint(cls, path: str | os.PathLike[str], obs_fn: Callable[[TorcsSensors], np.ndarray],
-                        expected_obs_layout: tuple[str, ...] | None = None) -> DDPGController:
-        policy, _meta = load_checkpoint(path, expected_obs_layout)
-        return cls(policy, obs_fn)
-
-    def reset(self, seed: int | None = None) -> None:
-        """Deterministic policy: nothing to reset."""
-
-    def act(self, sensors: TorcsSensors) -> Command:
-        obs = np.asarray(self.obs_fn(sensors), dtype=np.float32)
-        invalid = not bool(np.isfinite(obs).all())
-        if invalid:
-            obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
-        a = self.policy(obs)
-        delta_l, tau_l = float(a[0]), float(a[1])
-        return Command(steer=delta_l, accel=tau_l,
-                       components={"delta_l": delta_l, "tau_l": tau_l, "invalid_obs": 1.0 if invalid else 0.0})

@@ -18,7 +18,7 @@ EXIT_BAD_INPUT = 2
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
-    from agents.ddpg import CheckpointError
+    from agents.inference import CheckpointError
     from cosim.runner import OutputError
     from cosim.scenario import ScenarioError
     from cosim.tracks import TrackError
@@ -104,7 +104,18 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=cmd_run)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def _add_train(sub: argparse._SubParsersAction, argv: Sequence[str] | None) -> None:
+    """``cosim train``: its module (and torch) is imported only when the command line asks for it."""
+    words = list(sys.argv[1:] if argv is None else argv)
+    if "train" in words[:1]:
+        from agents.train import add_train_command
+
+        add_train_command(sub)
+    else:  # listed in --help; torch stays out of every other command (a run, a batch's workers)
+        sub.add_parser("train", help="train the DDPG policy on an empty looped track")
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cosim", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     _add_run(sub)
@@ -120,8 +131,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_freeze)
     from cosim.search import add_search_command
     add_search_command(sub)
-    from agents.train import add_train_command
-    add_train_command(sub)
+    _add_train(sub, argv)
+    from agents.inference import add_export_command
+    add_export_command(sub)
     from cosim.batch import add_batch_commands
     add_batch_commands(sub)
     # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
@@ -157,7 +169,7 @@ def _track_error_context(args: argparse.Namespace, exc: BaseException) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    parser = build_parser(argv)
     args = parser.parse_args(argv)
     try:
         return int(args.func(args))
