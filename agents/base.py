@@ -43,6 +43,10 @@ class Requirements:
     policy_path: str | None = None
 
     def __post_init__(self) -> None:
+        for s in self.sensors:
+            if not isinstance(s, Sensor):
+                raise TypeError(f"Requirements.sensors: {s!r} is not a cosim.sensors.Sensor "
+                                "(name, layout, measure, encode)")
         names = [s.name for s in self.sensors]
         if len(set(names)) != len(names):
             raise ValueError(f"Requirements.sensors: a sensor name appears twice: {names}")

@@ -32,6 +32,7 @@ from cosim.collisions import Box, Contact, EventMonitor, check_contacts
 from cosim.geometry import Projection, Track
 from cosim.scenario import Scenario, check_against_track
 from cosim.sensors import (
+    FOCUS,
     NEARBY_RANGE_M,
     OPPONENTS,
     RANGE_FINDERS,
@@ -267,7 +268,8 @@ class World:
             nearby.append((dx * c + dy * s, dy * c - dx * s, f.contact.gaps[i]))
             rvx, rvy = nb.speed[i] * math.cos(nb.yaw[i]) - evx, nb.speed[i] * math.sin(nb.yaw[i]) - evy
             nearby_v.append((rvx * c + rvy * s, rvy * c - rvx * s))
-        readings = {x.name: x.measure(f) for x in self._others}
+        readings = {k: v for k, v in rays.items() if k not in (RANGE_FINDERS.name, FOCUS.name)}  # rays of your own
+        readings.update((x.name, x.measure(f)) for x in self._others)
         return TorcsSensors(
             angle=proj.heading_error,
             track_pos=proj.e / (0.5 * self.track.width),
@@ -279,7 +281,7 @@ class World:
             rpm=st.rpm,
             wheel_spin_vel=np.asarray(st.wheel_spin, dtype=float),
             gear=st.gear,
-            focus=rays.get("focus"),
+            focus=rays.get(FOCUS.name),
             dist_from_start=self._progress,
             valid=not invalid,
             nearby=tuple(nearby),
