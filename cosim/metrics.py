@@ -100,6 +100,11 @@ for _m in (
            per_run=lambda s: (_num("collisions")(s) > 0).astype(float).where(_num("collisions")(s).notna()),
            report="safety"),
     Metric("offroad_per_run", "off-road events per run", per_run=_num("offroad_events"), report="safety"),
+    # the runner's collision columns (cosim.collisions.collision_columns), from the collision events
+    Metric("impact_speed_max_mps", "largest impact speed of a collision [m/s] (0 without one)",
+           per_run=_num("impact_speed_max_mps"), report="safety"),
+    *(Metric(f"collisions_{k}", f"collisions per run, contact {k}", per_run=_num(f"collisions_{k}"))
+      for k in ("ego_front", "ego_rear", "side")),
     Metric("lat_dev_mean_m", "mean |lateral deviation| e [m]", lambda t: float(_abs_e(t).mean()), report="tracking"),
     Metric("lat_dev_rms_m", "RMS lateral deviation [m]",
            lambda t: float(math.sqrt(float((_abs_e(t) * _abs_e(t)).mean()))), report="tracking"),
