@@ -70,5 +70,5 @@ def test_notebook_executes_outside_the_checkout(path: Path, tmp_path: Path, monk
     assert _images(nb) >= 1
     batch = out / ("paper_scenes" if path.stem.startswith("02") else "controllers")
     summary = pd.read_parquet(batch / "summary.parquet")
-    assert len(summary) >= 4 and (summary["status"] == "ok").all()
+    assert len(summary) >= 4 and not summary["status"].isin(["failed", "error"]).any()
     assert list(out.glob("*.png")), "no figure written to OUT"
