@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, Literal
 
@@ -39,9 +40,11 @@ import gymnasium as gym
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from agents.base import Requirements
 from cosim import rules
-from cosim.observation import observation_layout, observation_vector
+from cosim.observation import gym_torcs_sensors, observation_layout, observation_vector
 from cosim.scenario import Scenario, ScenarioError, load_scenario, validation_to_error
+from cosim.sensors import Sensor
 from cosim.tracks import load_track
 from cosim.world import Snapshot, World
 
@@ -137,6 +140,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         *,
         config: EnvConfig | dict[str, Any] | None = None,
         render_mode: str | None = None,
+        sensors: Sequence[Sensor] | None = None,
         opponents: bool | None = None,
         focus: bool | None = None,
         random_start: bool | None = None,
@@ -159,7 +163,10 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         self.random_start = self.config.episode.random_start
         self.reuse_sumo = self.config.episode.reuse_sumo
         self.weights = self.config.weights()
-        self.layout = observation_layout(self.focus, self.opponents)
+        # the observation's sensors: ``sensors`` when given (the observation config is then not used), else
+        # the authors' set (+ focus, + opponents)
+        self.sensors = tuple(sensors) if sensors is not None else gym_torcs_sensors(self.focus, self.opponents)
+        self.layout = observation_layout(self.sensors)
         self.observation_space = gym.spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(len(self.layout),), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         self.world: World | None = None
@@ -220,8 +227,8 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
                 self.world.close()
             if start != scn.ego.start_s_m:
                 scn = scn.with_overrides(ego={**scn.ego.model_dump(), "start_s_m": start})
-            self.world = World(scn, seed=sumo_seed, focus=self.focus, gui=self.config.gui,
-                               backend="traci" if self.config.gui else "libsumo")
+            self.world = World(scn, seed=sumo_seed, requirements=Requirements(sensors=self.sensors),
+                               gui=self.config.gui, backend="traci" if self.config.gui else "libsumo")
             self._snap = self.world.reset()
         self._end.reset()
         self._collisions = 0
@@ -254,7 +261,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         return self._obs(snap), float(reward), terminated, truncated, info
 
     def _obs(self, snap: Snapshot) -> np.ndarray:
-        obs = observation_vector(snap.sensors, self.focus, self.opponents)
+        obs = observation_vector(snap.sensors, self.sensors)
         return np.clip(np.nan_to_num(obs, nan=0.0, posinf=OBS_BOUND, neginf=-OBS_BOUND), -OBS_BOUND, OBS_BOUND)
 
     def _info(self, snap: Snapshot, terms: dict[str, float] | None = None) -> dict[str, Any]:

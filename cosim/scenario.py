@@ -73,6 +73,18 @@ class EgoSpec(_Frozen):
 
     _vclass = field_validator("vclass")(classmethod(lambda cls, v: _check_vclass(v)))
 
+    model: str = Field(default="single_track",
+                       description="ego vehicle model: single_track (tyres, drivetrain) or kinematic_bicycle")
+
+    @field_validator("model")
+    @classmethod
+    def _known_model(cls, v: str) -> str:
+        from cosim.dynamics import VEHICLE_MODELS
+
+        if v not in VEHICLE_MODELS:
+            raise ValueError(f"unknown vehicle model {v!r} (known: {', '.join(VEHICLE_MODELS)})")
+        return v
+
     @field_validator("vehicle")
     @classmethod
     def _vehicle_params(cls, v: dict[str, float]) -> dict[str, float]:
