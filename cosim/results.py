@@ -29,7 +29,6 @@ import pandas as pd
 
 from cosim.metrics import aggregated
 
-
 TRACE_UNITS: dict[str, str] = {
     "time": "s", "x": "m", "y": "m", "yaw": "rad", "speed": "m/s", "vx": "m/s", "vy": "m/s", "s": "m",
     "e": "m", "heading_error": "rad", "track_pos": "-", "progress_m": "m", "laps": "-", "steer": "-",

@@ -124,3 +124,19 @@ def test_tracking_drives_three_laps_of_a_lane_count_change_on_the_road() -> None
     assert s["status"] == "ok"
     assert tr["laps"].max() >= 3.0
     assert s["offroad_events"] == 0 and tr["track_pos"].abs().max() < 1.0
+
+
+# ------------------------------------------------------------------------------------------ results
+def test_traces_carry_run_keys_and_units_and_concatenate(tmp_path: Path) -> None:
+    from cosim.batch import make_jobs, run_batch
+    from cosim.results import load
+
+    run_batch(make_jobs(["oval_empty"], ["tracking"], [0, 1], duration_s=3.0), tmp_path, workers=1, progress=False)
+    res = load(tmp_path)
+    one = res.trace("oval_empty", "tracking", 1)
+    assert list(one.columns[:3]) == ["scenario", "controller", "seed"] and (one["seed"] == 1).all()
+    assert one.attrs["units"]["speed"] == "m/s" and one.attrs["units"]["time"] == "s"
+    both = res.traces(controller="tracking")
+    assert len(both) == 2 * len(one) == 60
+    assert both.groupby("seed")["time"].max().tolist() == pytest.approx([3.0, 3.0])
+    assert both.attrs["units"]["e"] == "m"
