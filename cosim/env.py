@@ -140,13 +140,13 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         *,
         config: EnvConfig | dict[str, Any] | None = None,
         render_mode: str | None = None,
-        sensors: Sequence[Sensor] | None = None,
         opponents: bool | None = None,
         focus: bool | None = None,
         random_start: bool | None = None,
         warmup_s: float | None = None,
         terminate_on_collision: bool | None = None,
         reuse_sumo: bool | None = None,
+        sensors: Sequence[Sensor] | None = None,
     ) -> None:
         self.config = make_config(config, opponents=opponents, focus=focus, random_start=random_start,
                                   warmup_s=warmup_s, terminate_on_collision=terminate_on_collision,
@@ -163,8 +163,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
         self.random_start = self.config.episode.random_start
         self.reuse_sumo = self.config.episode.reuse_sumo
         self.weights = self.config.weights()
-        # the observation's sensors: ``sensors`` when given (the observation config is then not used), else
-        # the authors' set (+ focus, + opponents)
+        # the observation's sensors: ``sensors`` when given, else the authors' set (+ focus, + opponents)
         self.sensors = tuple(sensors) if sensors is not None else gym_torcs_sensors(self.focus, self.opponents)
         self.layout = observation_layout(self.sensors)
         self.observation_space = gym.spaces.Box(-OBS_BOUND, OBS_BOUND, shape=(len(self.layout),), dtype=np.float32)
@@ -228,7 +227,8 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
             if start != scn.ego.start_s_m:
                 scn = scn.with_overrides(ego={**scn.ego.model_dump(), "start_s_m": start})
             self.world = World(scn, seed=sumo_seed, requirements=Requirements(sensors=self.sensors),
-                               gui=self.config.gui, backend="traci" if self.config.gui else "libsumo")
+                               gui=self.config.gui,
+                               backend="traci" if self.config.gui else "libsumo")
             self._snap = self.world.reset()
         self._end.reset()
         self._collisions = 0

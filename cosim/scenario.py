@@ -67,14 +67,13 @@ class EgoSpec(_Frozen):
         default=None, description="cruise speed for the path-tracking speed rule [m/s]; default 0.8 x speed limit"
     )
     vehicle: dict[str, float] = Field(default_factory=dict, description="VehicleParams overrides")
+    model: str = Field(default="single_track",
+                       description="ego vehicle model: single_track (tyres, drivetrain) or kinematic_bicycle")
     vclass: str | None = Field(
         default=None, description="SUMO vehicle class of the ego; None = one the loop's lanes allow (passenger if they do)"
     )
 
     _vclass = field_validator("vclass")(classmethod(lambda cls, v: _check_vclass(v)))
-
-    model: str = Field(default="single_track",
-                       description="ego vehicle model: single_track (tyres, drivetrain) or kinematic_bicycle")
 
     @field_validator("model")
     @classmethod
