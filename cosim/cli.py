@@ -61,7 +61,7 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
 
 def cmd_check(args: argparse.Namespace) -> int:
     from cosim.dynamics import VehicleParams
-    from cosim.scenario import check_against_track, load_scenario
+    from cosim.scenario import check_against_track, ego_vclass, load_scenario, traffic_vclass
     from cosim.tracks import load_track
 
     for name in args.scenarios:
@@ -69,9 +69,10 @@ def cmd_check(args: argparse.Namespace) -> int:
         track = load_track(scn.track, scn.loop_edges)
         p = VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle))  # validated by EgoSpec
         check_against_track(scn, track, p.length, p.width)
-        print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {track.lanes} lanes)")
-        from cosim.scenario import ego_vclass, traffic_vclass
-
+        lanes = sorted({piece.lanes for piece in track.pieces if not piece.internal})
+        lane_text = f"{track.lanes} lanes" if len(lanes) == 1 else f"{lanes[0]}-{lanes[-1]} lanes"
+        print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {lane_text}, "
+              f"vehicle class {ego_vclass(scn, track)})")
         for who, vc in (("ego", ego_vclass(scn, track)), ("traffic", traffic_vclass(scn, track))):
             banned = track.lanes_forbidding(vc)
             if banned:
