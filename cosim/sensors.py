@@ -204,7 +204,7 @@ def _speeds(f: Frame) -> np.ndarray:
 ANGLE = FieldSensor("angle", ("angle",), lambda s: s.angle, math.pi, lambda f: np.array([f.proj.heading_error]))
 """``angle`` [rad], track heading minus car yaw; scaled by 1/pi."""
 TRACK_POS = FieldSensor("trackPos", ("trackPos",), lambda s: s.track_pos, 1.0,
-                        lambda f: np.array([f.proj.e / (0.5 * f.track.width)]))
+                        lambda f: np.array([f.proj.e / (0.5 * f.track.width_at(f.proj.s))]))
 """``trackPos`` [-], lateral offset / half width."""
 SPEED = FieldSensor("speed", ("speedX", "speedY", "speedZ"), lambda s: np.array([s.speed_x, s.speed_y, s.speed_z]),
                     300.0, _speeds)
