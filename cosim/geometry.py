@@ -26,6 +26,11 @@ from typing import Any
 
 import numpy as np
 
+try:  # the compiled inner loop of the range finders (cosim/_rays.c, built by pip install); numpy otherwise
+    import cosim._rays as _rays
+except ImportError:  # pragma: no cover - a source tree without the built extension
+    _rays = None  # type: ignore[assignment]
+
 TWO_PI = 2.0 * math.pi
 RESAMPLE_SPACING_M = 1.0
 CURVATURE_SMOOTHING_M = 6.0
@@ -142,6 +147,14 @@ def _ray_angles(angles_deg: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
     ia.setflags(write=False)
     phase.setflags(write=False)
     return ia, phase
+
+
+@lru_cache(maxsize=64)
+def _ray_radians(angles_deg: tuple[float, ...]) -> np.ndarray:
+    """The ray angles [rad] of a sensor layout (cached), for the compiled range finders."""
+    a = np.radians(np.asarray(angles_deg, dtype=float))
+    a.setflags(write=False)
+    return a
 
 
 @lru_cache(maxsize=256)
@@ -564,10 +577,13 @@ class Track:
         # rot_k = exp(i (angle_k - yaw)) turns vertex q (relative to the car) into ray k's frame (ray = +x):
         # side[k, v] = Im(rot_k q_v) = cos qy + sin qx is its offset from the ray line (+ = left) and
         # along[k, v] = Re(rot_k q_v) = cos qx - sin qy its distance along the ray; one (2n, 2) @ (2, W) product
+        regular = 0.0 < max_range < math.inf
+        if _rays is not None and regular:  # the same arithmetic per segment, compiled (agrees to 1e-9 m)
+            return np.array(_rays.cast(self._border_window(key), x, y, yaw, _ray_radians(tuple(angles_deg)),
+                                       max_range))
         basis = (np.exp(complex(0.0, yaw) - ia) * phase).view(np.float64).reshape(2 * n, 2)
         q = (self._border_window(key) - complex(x, y)).view(np.float64).reshape(-1, 2).T
         ray = basis @ q
-        regular = 0.0 < max_range < math.inf
         # segment (max_range, -1) -> (max_range, +1) in every ray's frame: each ray hits it at max_range
         ray[:n, :2] = _SENTINEL_SIDE
         ray[n:, :2] = max_range if regular else 0.0
