@@ -21,6 +21,10 @@ load average at the start and end is reported with the machine). Sections:
 5. ``profile``: where one co-simulation step's time goes (fusion, 30 vehicles): the real World, each of its
    named stages timed by its ``on_stage`` hook, and the runner's parts (controller, row, end checks).
 
+Sections run in the order cosim, latency, batch, ddpg, profile: torch is imported first by ``ddpg``, so the
+batches start their workers as a plain ``cosim batch`` does (forked: see :mod:`cosim.batch`).
+``--ddpg-before REV`` also times the learner of git revision REV in the same run (before/after a change).
+
 The CSV has one row per figure: section, item, value, unit, baseline (name), baseline_value, ratio, goal, met.
 """
 
@@ -139,8 +143,9 @@ def cpu_model() -> str:
 
 
 def describe_machine(res: Results) -> None:
+    from importlib.metadata import version
+
     import libsumo
-    import torch
 
     la = os.getloadavg()
     res.add("machine", "cpu_model", cpu_model())
@@ -150,7 +155,7 @@ def describe_machine(res: Results) -> None:
     res.add("machine", "python", platform.python_version())
     sumo = libsumo.getVersion()
     res.add("machine", "sumo (libsumo)", sumo[1] if isinstance(sumo, tuple) else str(sumo))
-    res.add("machine", "torch", f"{torch.__version__} (intra-op threads {torch.get_num_threads()})")
+    res.add("machine", "torch", version("torch") + " (not imported before section ddpg: batch workers may fork)")
     res.add("machine", "numpy", np.__version__)
     res.add("machine", "platform", platform.platform())
 
@@ -361,7 +366,24 @@ class PlainLoop:
                     tp.mul_(1.0 - cfg.tau).add_(sp, alpha=cfg.tau)
 
 
-def section_ddpg(res: Results, cfg: Settings) -> None:
+def learner_at(rev: str) -> Any:
+    """The ``DDPG`` class of ``agents/ddpg.py`` at git revision ``rev`` (its imports resolve in this tree)."""
+    import importlib.util
+    import subprocess
+
+    src = subprocess.run(["git", "show", f"{rev}:agents/ddpg.py"], capture_output=True, text=True, check=True,
+                         cwd=Path(__file__).resolve().parents[1]).stdout
+    path = Path(tempfile.mkdtemp(prefix="cosim-ddpg-")) / "ddpg_before.py"
+    path.write_text(src)
+    spec = importlib.util.spec_from_file_location("ddpg_before", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["ddpg_before"] = module
+    spec.loader.exec_module(module)
+    return module.DDPG
+
+
+def section_ddpg(res: Results, cfg: Settings, before_rev: str | None = None) -> None:
     import torch
 
     from agents.ddpg import DDPG, DDPGConfig
@@ -384,6 +406,12 @@ def section_ddpg(res: Results, cfg: Settings) -> None:
             learner.observe(data["obs"][i], data["action"][i], float(data["reward"][i]), data["next_obs"][i],
                             bool(data["done"][i]))
         plain = PlainLoop(dcfg, data)
+        before = None
+        if before_rev:  # the learner as it was at another revision, fed the same transitions
+            before = learner_at(before_rev)(dcfg)
+            for i in range(n):
+                before.observe(data["obs"][i], data["action"][i], float(data["reward"][i]), data["next_obs"][i],
+                               bool(data["done"][i]))
 
         # matmul FLOP/s of this CPU (1 thread): the update's dominant shape and a large square one
         def mm_rate(m: int, k: int, nn: int, calls: int) -> float:
@@ -404,10 +432,14 @@ def section_ddpg(res: Results, cfg: Settings) -> None:
         k = cfg.ddpg_updates
         block(learner.update, 20)
         block(plain.update, 20)
-        ups_l, ups_p, mm_small, mm_big = [], [], [], []
+        if before is not None:
+            block(before.update, 20)
+        ups_l, ups_p, ups_b, mm_small, mm_big = [], [], [], [], []
         for _ in range(cfg.ddpg_repeats):
             ups_l.append(block(learner.update, k))
             ups_p.append(block(plain.update, k))
+            if before is not None:
+                ups_b.append(block(before.update, k))
             mm_small.append(mm_rate(dcfg.batch_size, dcfg.hidden[0], dcfg.hidden[1], 300))
             mm_big.append(mm_rate(1024, 1024, 1024, 4))
     finally:
@@ -418,6 +450,11 @@ def section_ddpg(res: Results, cfg: Settings) -> None:
     floor_small, floor_big = rs / flops, rb / flops  # updates/s if only the matmuls cost time
     res.add("ddpg", "DDPG().update() (batch 64, 400-300, 1 thread)", ul, "updates/s", "plain torch loop", up,
             ul / up, ">= 1 (no slower)", ul / up >= 1.0, note="plain: Adam defaults, critic not frozen")
+    if ups_b:
+        ub = median(ups_b)
+        res.add("ddpg", f"DDPG().update() now vs at {before_rev} (same run, interleaved)", ul, "updates/s",
+                f"learner at {before_rev}", ub, ul / ub, ">= 1 (no slower)", ul / ub >= 0.95,
+                note="met within 5 % (timing noise on a shared machine)")
     res.add("ddpg", "matmul FLOPs of one update (learner / plain loop)", f"{flops / 1e6:.1f} / {flops_plain / 1e6:.1f}",
             "MFLOP")
     res.add("ddpg", "torch.mm 64x400 @ 400x300 (1 thread)", rs / 1e9, "GFLOP/s", "torch.mm 1024^3", rb / 1e9, rs / rb)
@@ -677,6 +714,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="the ~2 minute version (fewer steps and repeats)")
     ap.add_argument("--csv", type=Path, default=None, help="write every figure to this CSV file")
+    ap.add_argument("--ddpg-before", default=None, metavar="REV",
+                    help="also time the DDPG learner of git revision REV, interleaved (before/after a change)")
     ap.add_argument("--only", default="cosim,latency,ddpg,batch,profile",
                     help="comma-separated sections to run (default: all)")
     a = ap.parse_args(argv)
@@ -699,9 +738,9 @@ def main(argv: list[str] | None = None) -> int:
         ("cosim", "1. co-simulation steps/s vs bare libsumo and vs TraCI", lambda: section_cosim(res, cfg)),
         ("latency", "2. fusion controller decision time per step (one core)",
          lambda: section_latency(res, cfg, 1e6 / cosim[PROFILE_VEHICLES]["cosim"] if cosim else None)),
-        ("ddpg", "3. DDPG learner updates/s vs a plain torch loop and the arithmetic floor",
-         lambda: section_ddpg(res, cfg)),
         ("batch", "4. batch throughput: workers, runs, traffic", lambda: section_batch(res, cfg)),
+        ("ddpg", "3. DDPG learner updates/s vs a plain torch loop and the arithmetic floor",
+         lambda: section_ddpg(res, cfg, a.ddpg_before)),
         ("profile", f"5. per-step profile of the co-simulation loop ({CONTROLLER}, {PROFILE_VEHICLES} vehicles)",
          lambda: section_profile(res, cfg, cast("float | None", shared.get("latency")))),
     ]
