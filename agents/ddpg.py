@@ -33,7 +33,7 @@ import math
 import os
 import tempfile
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -47,6 +47,9 @@ from cosim import __version__ as CODE_VERSION
 from cosim.sensors import TorcsSensors
 
 CHECKPOINT_FORMAT = 1
+MAX_LAYER = 4096  # widest layer (and observation) a config or checkpoint may ask for
+MAX_BUFFER = 10_000_000  # largest replay buffer [transitions]
+MAX_CHECKPOINT_BYTES = 1 << 30  # largest checkpoint file read (a learner with its replay buffer is ~30 MB)
 ACTION_NAMES: tuple[str, ...] = ("steer", "accel")
 
 
@@ -79,12 +82,22 @@ class DDPGConfig:
     seed: int = 0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "hidden", tuple(int(h) for h in self.hidden))
-        if len(self.hidden) != 2 or min(self.hidden) < 1:
+        if isinstance(self.hidden, str | bytes) or not isinstance(self.hidden, Sequence):
             raise ValueError(f"DDPGConfig.hidden must be two positive sizes, got {self.hidden!r}")
-        for name in ("obs_dim", "action_dim", "batch_size", "buffer_size"):
-            if int(getattr(self, name)) < 1:
-                raise ValueError(f"DDPGConfig.{name} must be >= 1, got {getattr(self, name)!r}")
+        object.__setattr__(self, "hidden", tuple(int(h) for h in self.hidden))
+        if len(self.hidden) != 2 or min(self.hidden) < 1 or max(self.hidden) > MAX_LAYER:
+            raise ValueError(f"DDPGConfig.hidden must be two sizes in [1, {MAX_LAYER}], got {self.hidden!r}")
+        for name, cap in (("obs_dim", MAX_LAYER), ("action_dim", 64), ("batch_size", 65_536),
+                          ("buffer_size", MAX_BUFFER)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= cap:
+                raise ValueError(f"DDPGConfig.{name} must be an integer in [1, {cap}], got {v!r}")
+        for name in ("actor_lr", "critic_lr", "critic_weight_decay", "ou_theta", "ou_sigma", "ou_dt", "final_init"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v < 0:
+                raise ValueError(f"DDPGConfig.{name} must be a finite number >= 0, got {v!r}")
+        if isinstance(self.learning_starts, bool) or not isinstance(self.learning_starts, int) or self.learning_starts < 0:
+            raise ValueError(f"DDPGConfig.learning_starts must be an integer >= 0, got {self.learning_starts!r}")
         if not 0.0 <= self.gamma <= 1.0:
             raise ValueError(f"DDPGConfig.gamma must be in [0, 1], got {self.gamma!r}")
         if not 0.0 < self.tau <= 1.0:
@@ -456,8 +469,13 @@ def save_checkpoint(path: str | os.PathLike[str], learner_or_actor: DDPG | Actor
 
 
 def _read_payload(path: Path) -> dict[str, Any]:
+    if path.is_dir():
+        raise CheckpointError(f"{path}: is a directory, not a checkpoint file")
     if not path.is_file():
         raise CheckpointError(f"{path}: no such checkpoint file")
+    size = path.stat().st_size
+    if size > MAX_CHECKPOINT_BYTES:
+        raise CheckpointError(f"{path}: {size} bytes, more than the {MAX_CHECKPOINT_BYTES} a checkpoint may have")
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises RuntimeError, EOFError, UnpicklingError, ... on damage
@@ -472,19 +490,40 @@ def _read_payload(path: Path) -> dict[str, Any]:
     return payload
 
 
-def _check_state(path: Path, what: str, state: Mapping[str, Any], module: nn.Module, cfg: DDPGConfig) -> None:
-    expected = module.state_dict()
+def expected_shapes(cfg: DDPGConfig, what: str) -> dict[str, tuple[int, ...]]:
+    """The tensor shapes of the actor or critic (``what``) a config implies, without building the network."""
+    o, a, (h1, h2) = cfg.obs_dim, cfg.action_dim, cfg.hidden
+    if what.startswith("actor"):
+        layers = {"fc1": (h1, o), "fc2": (h2, h1), "mu": (a, h2)}
+    else:
+        layers = {"fc1": (h1, o), "fc2": (h2, h1 + a), "q": (1, h2)}
+    shapes: dict[str, tuple[int, ...]] = {}
+    for name, (n_out, n_in) in layers.items():
+        shapes[f"{name}.weight"], shapes[f"{name}.bias"] = (n_out, n_in), (n_out,)
+    return shapes
+
+
+def _check_state(path: Path, what: str, state: Mapping[str, Any], cfg: DDPGConfig) -> None:
+    """Every tensor of ``state`` has the shape the config states (checked before any network is built)."""
+    if not isinstance(state, Mapping):
+        raise CheckpointError(f"{path}: {what} weights are not a tensor table (got {type(state).__name__})")
+    expected = expected_shapes(cfg, what)
     missing = sorted(set(expected) - set(state))
     unexpected = sorted(set(state) - set(expected))
     if missing or unexpected:
         raise CheckpointError(f"{path}: {what} weights: missing {missing}, unexpected {unexpected}")
-    for key, tensor in expected.items():
-        got = tuple(state[key].shape)
-        if got != tuple(tensor.shape):
+    for key, shape in expected.items():
+        tensor = state[key]
+        if not isinstance(tensor, torch.Tensor):
+            raise CheckpointError(f"{path}: {what} entry {key!r} is not a tensor")
+        got = tuple(tensor.shape)
+        if got != shape:
             raise CheckpointError(
                 f"{path}: {what} tensor {key!r} has shape {got}, but the config (obs_dim={cfg.obs_dim}, "
-                f"action_dim={cfg.action_dim}, hidden={cfg.hidden}) needs {tuple(tensor.shape)}"
+                f"action_dim={cfg.action_dim}, hidden={cfg.hidden}) needs {shape}"
             )
+        if not tensor.is_floating_point() or not bool(torch.isfinite(tensor).all()):
+            raise CheckpointError(f"{path}: {what} tensor {key!r} is not finite floating point")
 
 
 def _check_layout(path: Path, layout: tuple[str, ...], expected: tuple[str, ...] | None, cfg: DDPGConfig) -> None:
@@ -512,7 +551,7 @@ def _load_validated(path: str | os.PathLike[str],
         meta = CheckpointMetadata.from_dict(payload["metadata"])
     except (TypeError, ValueError) as exc:
         raise CheckpointError(f"{p}: invalid config or metadata: {exc}") from exc
-    _check_state(p, "actor", payload["actor"], Actor(cfg.obs_dim, cfg.action_dim, cfg.hidden), cfg)
+    _check_state(p, "actor", payload["actor"], cfg)
     _check_layout(p, meta.obs_layout, expected_obs_layout, cfg)
     return payload, cfg, meta
 
@@ -541,10 +580,9 @@ def load_learner(path: str | os.PathLike[str], expected_obs_layout: tuple[str, .
     missing = [k for k in ("critic", "actor_target", "critic_target", "actor_opt", "critic_opt") if k not in payload]
     if missing:
         raise CheckpointError(f"{p}: learner checkpoint is missing keys {missing}")
+    for what in ("critic", "actor_target", "critic_target"):
+        _check_state(p, what, payload[what], cfg)
     learner = DDPG(cfg, num_threads=num_threads)
-    _check_state(p, "critic", payload["critic"], learner.critic, cfg)
-    _check_state(p, "actor_target", payload["actor_target"], learner.actor_target, cfg)
-    _check_state(p, "critic_target", payload["critic_target"], learner.critic_target, cfg)
     learner.actor.load_state_dict(payload["actor"])
     learner.critic.load_state_dict(payload["critic"])
     learner.actor_target.load_state_dict(payload["actor_target"])

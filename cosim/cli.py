@@ -15,6 +15,8 @@ from typing import Any, cast
 
 import pandas as pd
 
+from cosim import cliargs
+
 EXIT_BAD_INPUT = 2
 
 
@@ -47,7 +49,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     _print_summary(res.summary)
     if args.out:
         print(f"wrote {Path(args.out) / 'trace.parquet'} and {Path(args.out) / 'summary.parquet'}")
-    return 0 if res.summary["status"] != "error" else 1
+    if res.summary["status"] == "error":  # SUMO refused the scenario mid-run: deterministic, one line
+        src = args.scenario
+        print(f"cosim: error: {src}: SUMO stopped the run at {res.summary.get('sim_time_s', 0.0):.1f} s: "
+              f"{res.summary['error']}", file=sys.stderr)
+        return 1
+    return 0
 
 
 def cmd_scenarios(args: argparse.Namespace) -> int:
@@ -79,9 +86,9 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="drive one episode and write trace.parquet and summary.parquet")
     p.add_argument("scenario", help="scenario name (sumo_scenarios/scenarios/NAME.toml) or a .toml path")
     p.add_argument("--controller", default="fusion", help=f"one of: {', '.join(controller_names())}")
-    p.add_argument("--seed", type=int, default=None, help="SUMO and traffic seed (default: the scenario's)")
+    p.add_argument("--seed", type=cliargs.seed, default=None, help="SUMO and traffic seed (default: the scenario's)")
     p.add_argument("--out", type=Path, default=None, help="output folder")
-    p.add_argument("--duration", type=float, default=None, help="override the scenario's duration [s]")
+    p.add_argument("--duration", type=cliargs.duration, default=None, help="override the scenario's duration [s]")
     p.add_argument("--policy", default=None, help="DDPG checkpoint (default: the shipped policy)")
     p.add_argument("--backend", choices=["libsumo", "traci"], default="libsumo")
     p.add_argument("--gui", action="store_true", help="watch in sumo-gui (through TraCI)")
@@ -89,7 +96,7 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="cosim", description=__doc__.splitlines()[0])
+    parser = cliargs.CliParser(prog="cosim", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     _add_run(sub)
     p = sub.add_parser("scenarios", help="list the bundled scenarios")

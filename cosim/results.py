@@ -105,16 +105,43 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=cols)
 
 
-def run_path(dir: Path | str, scenario: str, controller: str, seed: int) -> Path:
-    return Path(dir) / "runs" / f"{scenario}__{controller}__s{int(seed)}"
+def _read_parquet(path: Path) -> pd.DataFrame:
+    """Read by an open handle: a folder named like ``exp:1`` is a path, not a URL."""
+    with open(path, "rb") as f:
+        return pd.read_parquet(f)
+
+
+def run_path(dir: Path | str, scenario: str, controller: str, seed: int,
+             summary: pd.DataFrame | None = None, scenario_file: str | None = None) -> Path:
+    """The folder of one run of a batch: found by its ``run_id`` in the batch's summary.
+
+    Two scenarios of the same name (the same stem in two folders) are told apart by ``scenario_file``;
+    without it such a lookup is ambiguous and raises ValueError. Batches written before run ids had a hash
+    (``runs/<scenario>__<controller>__s<seed>``) are found too.
+    """
+    d = Path(dir)
+    if summary is None:
+        summary = read_summary(d)
+    if "run_id" in summary.columns:
+        m = summary[(summary["scenario"] == scenario) & (summary["controller"] == controller)
+                    & (summary["seed"] == int(seed))]
+        if scenario_file is not None and "scenario_file" in m.columns:
+            m = m[m["scenario_file"] == str(Path(scenario_file).resolve())]
+        ids = [str(i) for i in m["run_id"].dropna().unique()]
+        if len(ids) > 1:
+            files = ", ".join(str(f) for f in m["scenario_file"].unique())
+            raise ValueError(f"{d}: {len(ids)} runs of scenario {scenario!r} ({files}): pass scenario_file=")
+        if ids:
+            return d / "runs" / ids[0]
+    return d / "runs" / f"{scenario}__{controller}__s{int(seed)}"
 
 
 def read_summary(dir: Path | str) -> pd.DataFrame:
     """``DIR/summary.parquet``, or the per-run summaries when the batch did not get to write it."""
     d = Path(dir)
     if (d / "summary.parquet").is_file():
-        return pd.read_parquet(d / "summary.parquet")
-    frames = [pd.read_parquet(p) for p in sorted((d / "runs").glob("*/summary.parquet"))]
+        return _read_parquet(d / "summary.parquet")
+    frames = [_read_parquet(p) for p in sorted((d / "runs").glob("*/summary.parquet"))]
     if not frames:
         raise FileNotFoundError(f"{d}: no batch results (summary.parquet or runs/*/summary.parquet)")
     return pd.concat(frames, ignore_index=True)
@@ -128,18 +155,23 @@ class Results:
     summary: pd.DataFrame = field(repr=False)
     by_scenario: pd.DataFrame = field(repr=False)
 
-    def trace(self, scenario: str, controller: str, seed: int) -> pd.DataFrame:
+    def run_dir(self, scenario: str, controller: str, seed: int, scenario_file: str | None = None) -> Path:
+        """The folder of one run (see :func:`run_path`)."""
+        return run_path(self.dir, scenario, controller, seed, self.summary, scenario_file)
+
+    def trace(self, scenario: str, controller: str, seed: int, scenario_file: str | None = None) -> pd.DataFrame:
         """The per-step trace of one run (FileNotFoundError for a failed run, which has none)."""
-        p = run_path(self.dir, scenario, controller, seed) / "trace.parquet"
+        p = self.run_dir(scenario, controller, seed, scenario_file) / "trace.parquet"
         if not p.is_file():
             raise FileNotFoundError(f"{p}: no trace for {scenario}/{controller}/seed {seed}")
-        return pd.read_parquet(p)
+        return _read_parquet(p)
 
-    def collisions(self, scenario: str, controller: str, seed: int) -> pd.DataFrame:
-        p = run_path(self.dir, scenario, controller, seed) / "collisions.parquet"
+    def collisions(self, scenario: str, controller: str, seed: int,
+                   scenario_file: str | None = None) -> pd.DataFrame:
+        p = self.run_dir(scenario, controller, seed, scenario_file) / "collisions.parquet"
         if not p.is_file():
             raise FileNotFoundError(f"{p}: no collision table for {scenario}/{controller}/seed {seed}")
-        return pd.read_parquet(p)
+        return _read_parquet(p)
 
     def runs(self, scenario: str | None = None, controller: str | None = None) -> pd.DataFrame:
         s = self.summary
@@ -152,7 +184,7 @@ class Results:
 
 def load(dir: Path | str, *, write_csv: bool = False) -> Results:
     """Load a batch folder; ``write_csv`` also writes ``DIR/by_scenario.csv``."""
-    d = Path(dir)
+    d = Path(dir).absolute()  # an absolute path: pyarrow never reads "exp:1/..." as a URL
     summary = read_summary(d)
     by = aggregate(summary)
     if write_csv:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
+from libsumo import TraCIException
 
 from agents.registry import ControllerContext, make_controller
 from cosim.metrics import summarize
@@ -130,8 +131,8 @@ def run_episode(
             if abs(snap.sensors.track_pos) > LOST_TRACK_POS or backwards >= BACKWARDS_S:
                 status = "lost"
                 break
-    except SumoError as exc:
-        status, error = "error", str(exc)
+    except (SumoError, TraCIException) as exc:  # SUMO refused a command mid-run (e.g. a time out of range)
+        status, error = "error", " ".join(f"{type(exc).__name__}: {exc}".split())
     finally:
         world.close()
     trace = pd.DataFrame(rows)

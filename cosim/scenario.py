@@ -11,6 +11,7 @@ on top of the ego) is checked by :func:`check_against_track` once the track is l
 from __future__ import annotations
 
 import math
+import stat
 import tomllib
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Literal, cast
@@ -24,9 +25,16 @@ if TYPE_CHECKING:
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "scenarios"
 
+MAX_DURATION_S = 1e7  # longest episode or event time accepted [s] (115 days; SUMO's clock ends near 9.2e12 s)
+MAX_TOML_BYTES = 4_000_000  # largest scenario or suite file read [bytes]
+MAX_SPEED_MPS = 100.0  # fastest speed a scenario may ask for [m/s] (360 km/h)
+NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,99}$"  # scenario names become folder names: no '/', no '..'
+
 PosFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+Speed = Annotated[float, Field(ge=0, le=MAX_SPEED_MPS, allow_inf_nan=False)]
+Time = Annotated[float, Field(ge=0, le=MAX_DURATION_S, allow_inf_nan=False)]
 
 
 class ScenarioError(ValueError):
@@ -50,8 +58,8 @@ class VehicleOverrides(_Frozen):
 class EgoSpec(_Frozen):
     start_s_m: NonNegFloat = Field(default=0.0, description="ego start: arc length along the loop [m]")
     lateral_offset_m: FiniteFloat = Field(default=0.0, description="ego start: offset from the axis, + left [m]")
-    speed_mps: NonNegFloat = Field(default=10.0, description="ego start speed [m/s]")
-    target_speed_mps: PosFloat | None = Field(
+    speed_mps: Speed = Field(default=10.0, description="ego start speed [m/s]")
+    target_speed_mps: Annotated[float, Field(gt=0, le=MAX_SPEED_MPS, allow_inf_nan=False)] | None = Field(
         default=None, description="cruise speed for the path-tracking speed rule [m/s]; default 0.8 x speed limit"
     )
     vehicle: dict[str, float] = Field(default_factory=dict, description="VehicleParams overrides")
@@ -81,11 +89,17 @@ class TrafficSpec(_Frozen):
     count: Annotated[int, Field(ge=0, le=2000)] | None = Field(
         default=None, description="number of background vehicles (or give density_per_km)"
     )
-    density_per_km: NonNegFloat | None = Field(default=None, description="background vehicles per km of loop")
-    speed_factor: PosFloat = Field(default=0.85, description="mean desired speed / speed limit [-]")
-    speed_dev: NonNegFloat = Field(default=0.1, description="std. dev. of the speed factor [-]")
+    density_per_km: Annotated[float, Field(ge=0, le=1000, allow_inf_nan=False)] | None = Field(
+        default=None, description="background vehicles per km of loop (at most 1000: one per metre)"
+    )
+    speed_factor: Annotated[float, Field(gt=0, le=5, allow_inf_nan=False)] = Field(
+        default=0.85, description="mean desired speed / speed limit [-]"
+    )
+    speed_dev: Annotated[float, Field(ge=0, le=5, allow_inf_nan=False)] = Field(
+        default=0.1, description="std. dev. of the speed factor [-]"
+    )
     sigma: Annotated[float, Field(ge=0, le=1)] = Field(default=0.5, description="Krauss driver imperfection [-]")
-    lane_weights: list[NonNegFloat] | None = Field(
+    lane_weights: list[Annotated[float, Field(ge=0, le=1e6, allow_inf_nan=False)]] | None = Field(
         default=None, description="relative share of vehicles per lane index (0 = rightmost); default uniform"
     )
     clear_ahead_m: NonNegFloat = Field(default=40.0, description="no background car within this gap ahead of the ego at start [m]")
@@ -113,7 +127,7 @@ class NamedVehicle(_Frozen):
     id: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")]
     ahead_m: FiniteFloat = Field(description="gap along the loop from the ego, negative = behind [m]")
     lane: Annotated[int, Field(ge=0)] = Field(default=1, description="lane index, 0 = rightmost")
-    speed_mps: NonNegFloat = Field(default=10.0, description="initial and desired speed [m/s]")
+    speed_mps: Speed = Field(default=10.0, description="initial and desired speed [m/s]")
     keep_speed: bool = Field(default=True, description="hold speed_mps as its maximum (a slow or stopped car)")
     lane_change: bool = Field(default=False, description="may change lanes on its own")
 
@@ -123,13 +137,13 @@ class EventSpec(_Frozen):
     action: Literal["change_lane", "set_speed", "stop"] = Field(
         description="change_lane (to lane), set_speed (to speed_mps within SUMO's limits), stop (brake to 0)"
     )
-    at_s: NonNegFloat | None = Field(default=None, description="simulation time that triggers the event [s]")
+    at_s: Time | None = Field(default=None, description="simulation time that triggers the event [s]")
     when_gap_m: NonNegFloat | None = Field(
         default=None, description="trigger when the vehicle is at most this far ahead of the ego along the loop [m]"
     )
     lane: Annotated[int, Field(ge=0)] | None = Field(default=None, description="target lane for change_lane")
-    speed_mps: NonNegFloat | None = Field(default=None, description="target speed for set_speed [m/s]")
-    duration_s: NonNegFloat = Field(default=2.0, description="time a change_lane holds the target lane [s]")
+    speed_mps: Speed | None = Field(default=None, description="target speed for set_speed [m/s]")
+    duration_s: Time = Field(default=2.0, description="time a change_lane holds the target lane [s]")
 
     @model_validator(mode="after")
     def _trigger_and_args(self) -> EventSpec:
@@ -142,11 +156,61 @@ class EventSpec(_Frozen):
         return self
 
 
+# SUMO options a scenario may add (``sumo.extra_options``): simulation behaviour only. Nothing that reads or
+# writes a file (outputs, logs, configurations, additional files), nothing the session sets itself (net,
+# routes, step length, seed, collision handling) and nothing that changes the simulation kind (mesosim).
+SUMO_ALLOWED_OPTIONS: frozenset[str] = frozenset({
+    "--default.action-step-length", "--default.carfollowmodel", "--default.speeddev", "--default.emergencydecel",
+    "--lanechange.duration", "--lanechange.overtake-right",
+    "--time-to-impatience", "--max-depart-delay", "--eager-insert", "--sloppy-insert", "--random-depart-offset",
+    "--ignore-junction-blocker", "--step-method.ballistic", "--extrapolate-departpos", "--collision.mingap-factor",
+    "--collision.stoptime", "--emergencydecel.warning-threshold", "--tls.all-off", "--routing-algorithm",
+    "--weights.random-factor", "--scale", "--threads", "--lateral-resolution", "--ignore-route-errors",
+})
+_SUMO_VALUE = r"^-?[A-Za-z0-9_.+]+$"  # option values are numbers, booleans or keywords: no paths, no lists
+
+
+def check_sumo_options(options: list[str]) -> list[str]:
+    """Refuse anything but ``--name [value]`` pairs of :data:`SUMO_ALLOWED_OPTIONS` (ValueError saying which)."""
+    import re
+
+    expect_option = True
+    for i, tok in enumerate(options):
+        name, eq, value = tok.partition("=")
+        is_option = tok.startswith("-") and not re.fullmatch(r"-?[0-9.]+(e-?[0-9]+)?", tok)
+        if is_option:
+            if name not in SUMO_ALLOWED_OPTIONS:
+                raise ValueError(
+                    f"[{i}]: SUMO option {name!r} is not allowed in a scenario (allowed: simulation options "
+                    f"{', '.join(sorted(SUMO_ALLOWED_OPTIONS))}; nothing that writes output or configuration)"
+                )
+            if eq and not re.fullmatch(_SUMO_VALUE, value):
+                raise ValueError(f"[{i}]: value {value!r} of {name} must be a number, boolean or keyword")
+            expect_option = bool(eq)
+        else:
+            if expect_option and i == 0:
+                raise ValueError(f"[0]: {tok!r} is not an option (expected --name)")
+            if expect_option:
+                raise ValueError(f"[{i}]: {tok!r} follows a value (expected --name)")
+            if not re.fullmatch(_SUMO_VALUE, tok):
+                raise ValueError(f"[{i}]: value {tok!r} must be a number, boolean or keyword (no paths or lists)")
+            expect_option = True
+    return options
+
+
 class SumoSpec(_Frozen):
-    lateral_resolution_m: NonNegFloat = Field(
+    lateral_resolution_m: Annotated[float, Field(ge=0, le=100, allow_inf_nan=False)] = Field(
         default=0.0, description="sublane model resolution [m]; 0 = off (about 3x slower when on)"
     )
-    extra_options: list[str] = Field(default_factory=list, description="further sumo command-line options")
+    extra_options: list[str] = Field(
+        default_factory=list,
+        description="further sumo options, as [\"--name\", \"value\", ...]: only SUMO_ALLOWED_OPTIONS",
+    )
+
+    @field_validator("extra_options")
+    @classmethod
+    def _allowed(cls, v: list[str]) -> list[str]:
+        return check_sumo_options(v)
 
 
 class Bounds(_Frozen):
@@ -161,15 +225,19 @@ class Bounds(_Frozen):
 class Scenario(_Frozen):
     """One episode: a track, traffic, named vehicles and events. Frozen once loaded."""
 
-    name: str = Field(description="scenario name (default: the file stem)")
+    name: Annotated[str, Field(pattern=NAME_PATTERN)] = Field(
+        description="scenario name (default: the file stem): letters, digits, '_', '.', '-'; at most 100"
+    )
     description: str = Field(default="", description="one line: what this scenario tests")
     track: str = Field(description="bundled track name or a path to a SUMO .net.xml")
     loop_edges: list[str] | None = Field(default=None, description="ordered loop edges for a user net; None = find it")
-    duration_s: PosFloat = Field(default=60.0, description="episode time limit [s]")
+    duration_s: Annotated[float, Field(gt=0, le=MAX_DURATION_S, allow_inf_nan=False)] = Field(
+        default=60.0, description="episode time limit [s]"
+    )
     step_length_s: Annotated[float, Field(gt=0, le=1.0, allow_inf_nan=False)] = Field(
         default=0.1, description="SUMO and control step [s]"
     )
-    seed: Annotated[int, Field(ge=0)] = Field(default=0, description="default seed (the CLI's --seed overrides it)")
+    seed: Annotated[int, Field(ge=0, le=2**31 - 1)] = Field(default=0, description="default seed (the CLI's --seed overrides it)")
     ego: EgoSpec = Field(default_factory=EgoSpec)
     traffic: TrafficSpec = Field(default_factory=TrafficSpec)
     vehicles: list[NamedVehicle] = Field(default_factory=list)
@@ -250,11 +318,23 @@ def resolve_scenario_path(name_or_path: str | Path) -> Path:
 
 def read_toml(path: Path) -> dict:
     """Read a TOML file, turning every failure into a :class:`ScenarioError` naming the file."""
-    if path.is_dir():
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        raise ScenarioError(path, "(file)", "no such file") from None
+    except (OSError, RuntimeError) as exc:  # a symlink loop, a name too long, a permission on a folder
+        raise ScenarioError(path, "(file)", f"cannot open: {getattr(exc, 'strerror', None) or exc}") from None
+    if stat.S_ISDIR(st.st_mode):
         raise ScenarioError(path, "(file)", "is a directory, not a file")
-    if not path.is_file():
-        raise ScenarioError(path, "(file)", "no such file")
-    text = path.read_bytes()
+    if not stat.S_ISREG(st.st_mode):
+        raise ScenarioError(path, "(file)", "not a regular file (a device, pipe or socket)")
+    if st.st_size > MAX_TOML_BYTES:
+        raise ScenarioError(path, "(file)", f"{st.st_size} bytes, more than the {MAX_TOML_BYTES} a scenario "
+                            "or suite file may have")
+    try:
+        text = path.read_bytes()
+    except OSError as exc:
+        raise ScenarioError(path, "(file)", f"cannot read: {exc.strerror or exc}") from None
     if not text.strip():
         raise ScenarioError(path, "(file)", "the file is empty")
     try:
@@ -265,6 +345,22 @@ def read_toml(path: Path) -> dict:
         raise ScenarioError(path, "(syntax)", f"broken TOML: {exc}") from None
 
 
+def default_name(path: Path) -> str:
+    """A scenario's name when the file gives none: its stem, with characters a name may not hold as '_'."""
+    import re
+
+    slug = re.sub(r"[^A-Za-z0-9_.-]", "_", path.stem)[:100].lstrip("._-")
+    return slug or "scenario"
+
+
+def resolve_path(file: str | Path, field: str, p: Path) -> Path:
+    """``p`` made absolute with symlinks resolved; a symlink loop is a :class:`ScenarioError` of ``field``."""
+    try:
+        return p.resolve()
+    except (RuntimeError, OSError) as exc:  # Python 3.11 raises RuntimeError("Symlink loop from ...")
+        raise ScenarioError(file, field, f"{p}: cannot resolve the path ({exc})") from None
+
+
 def load_scenario(name_or_path: str | Path) -> Scenario:
     """Load and validate a scenario file; a relative ``track`` path is taken relative to the file."""
     path = resolve_scenario_path(name_or_path)
@@ -272,10 +368,14 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     if "track" not in data and {"scenarios", "controllers"} <= set(data):
         raise ScenarioError(path, "track", "missing: this looks like a suite file (scenarios, controllers, "
                             "seeds), which `cosim batch` takes, not a scenario")
-    data.setdefault("name", path.stem)
+    data.setdefault("name", default_name(path))
     track = data.get("track")
-    if isinstance(track, str) and track.endswith(".net.xml") and not Path(track).is_absolute():
-        data["track"] = str((path.parent / track).resolve())
+    if isinstance(track, str) and track.endswith(".net.xml"):
+        net = resolve_path(path, "track", Path(track) if Path(track).is_absolute() else path.parent / track)
+        if "," in str(net):
+            raise ScenarioError(path, "track", f"{net}: SUMO splits file names at ',': rename the net or its "
+                                "folder")
+        data["track"] = str(net)
     data["source"] = str(path)
     try:
         return Scenario.model_validate(data)

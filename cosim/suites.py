@@ -50,19 +50,33 @@ class Suite:
         return len(self.scenarios) * len(self.controllers) * len(self.seeds)
 
 
+MAX_SEEDS = 10_000  # seeds in one batch: beyond that a sweep is a mistake (each run takes seconds to minutes)
+MAX_SEED = 2**31 - 1  # SUMO's --seed is a C int
+
+
 def parse_seeds(spec: str | int | Sequence[int], *, source: str = "--seeds", field: str = "seeds") -> list[int]:
-    """Seeds from ``"0-19"``, ``"0,3,5-7"``, an int or a list of ints (order kept, duplicates dropped)."""
-    out: list[int] = []
+    """Seeds from ``"0-19"``, ``"0,3,5-7"``, an int or a list of ints (order kept, duplicates dropped).
+
+    At most :data:`MAX_SEEDS` seeds, each in [0, 2**31 - 1]; a range is checked before it is expanded, so
+    ``0-2147483647`` is refused at once instead of filling memory.
+    """
+    out: dict[int, None] = {}
 
     def bad(reason: str) -> SuiteError:
         return SuiteError(source, field, reason)
 
+    def add(v: int) -> None:
+        if v < 0 or v > MAX_SEED:
+            raise bad(f"seed {v} out of range [0, {MAX_SEED}]")
+        out[v] = None
+        if len(out) > MAX_SEEDS:
+            raise bad(f"more than {MAX_SEEDS} seeds (in {str(spec)[:60]!r}); split the sweep into batches")
+
     if isinstance(spec, bool):
         raise bad(f"expected a seed range like '0-19' or a list of seeds (got {spec!r})")
     if isinstance(spec, int):
-        items: list[int] = [spec]
+        add(spec)
     elif isinstance(spec, str):
-        items = []
         text = spec.strip()
         if not text:
             raise bad("empty seed list")
@@ -70,31 +84,28 @@ def parse_seeds(spec: str | int | Sequence[int], *, source: str = "--seeds", fie
             part = part.strip()
             lo_s, sep, hi_s = part.partition("-")
             try:
-                if sep:
-                    lo, hi = int(lo_s), int(hi_s)
-                    if hi < lo:
-                        raise bad(f"range {part!r} ends before it starts")
-                    items.extend(range(lo, hi + 1))
-                else:
-                    items.append(int(part))
+                lo, hi = (int(lo_s), int(hi_s)) if sep else (int(part), int(part))
             except ValueError:
-                raise bad(f"{part!r} is not a seed or a range like 0-19 (in {spec!r})") from None
+                raise bad(f"{part[:40]!r} is not a seed or a range like 0-19 (in {spec[:60]!r})") from None
+            if hi < lo:
+                raise bad(f"range {part!r} ends before it starts")
+            for v in (lo, hi):
+                if v < 0 or v > MAX_SEED:
+                    raise bad(f"seed {v} out of range [0, {MAX_SEED}]")
+            if hi - lo + 1 > MAX_SEEDS:
+                raise bad(f"range {part!r} has {hi - lo + 1} seeds, more than {MAX_SEEDS}; split the sweep")
+            for v in range(lo, hi + 1):
+                add(v)
     elif isinstance(spec, Sequence):
-        items = []
-        for i, v in enumerate(spec):
-            if isinstance(v, bool) or not isinstance(v, int):
-                raise SuiteError(source, f"{field}[{i}]", f"expected an integer seed (got {v!r})")
-            items.append(v)
-        if not items:
+        if not spec:
             raise bad("empty seed list")
+        for i, item in enumerate(spec):
+            if isinstance(item, bool) or not isinstance(item, int):
+                raise SuiteError(source, f"{field}[{i}]", f"expected an integer seed (got {item!r})")
+            add(item)
     else:
         raise bad(f"expected a seed range like '0-19' or a list of seeds (got {spec!r})")
-    for v in items:
-        if v < 0 or v > 2**31 - 1:
-            raise bad(f"seed {v} out of range [0, 2147483647]")
-        if v not in out:
-            out.append(v)
-    return out
+    return list(out)
 
 
 def parse_names(spec: str, *, source: str = "--controllers", field: str = "controllers") -> list[str]:

@@ -78,7 +78,7 @@ def test_crashing_hanging_and_raising_runs_are_failed_and_the_others_finish(
         assert r.status == "failed", key
         assert text in r.error, (key, r.error)
         assert np.isnan(r.lat_dev_mean_m)
-        assert not (out / "runs" / f"{SCN}__{key[0]}__s{key[1]}" / "trace.parquet").exists()
+        assert not (run_dir(out, Job(SCN, key[0], key[1])) / "trace.parquet").exists()
     agg = aggregate(summary)
     tr = agg[agg["controller"] == "tracking"].iloc[0]
     assert tr["runs"] == 5 and tr["failed_runs"] == 3 and tr["seeds"] == 5
@@ -166,7 +166,7 @@ def test_killed_batch_resumes_without_rerunning_or_losing_runs(tmp_path: Path, s
     assert len(summary) == 6 and sorted(summary["seed"]) == [0, 1, 2, 3, 4, 5]
     assert (summary["status"] == "ok").all()
     rerun = set(pd.read_csv(out / "timings.csv")["run_id"])
-    assert rerun == {f"{SCN}__tracking__s{s}" for s in range(6)} - set(before)
+    assert rerun == {Job(SCN, "tracking", s).run_id for s in range(6)} - set(before)
 
 
 def test_ray_backend_gives_the_local_summary(batch: tuple[Path, pd.DataFrame, list[Job]], tmp_path: Path) -> None:
@@ -182,7 +182,7 @@ def test_ray_backend_gives_the_local_summary(batch: tuple[Path, pd.DataFrame, li
     b = local[local["seed"].isin([0, 1])].sort_values(key).reset_index(drop=True)
     cols = [c for c in a.columns if c != "wall_time_s"]
     pd.testing.assert_frame_equal(a[cols], b[cols], check_dtype=False)
-    assert (tmp_path / "runs" / f"{SCN}__sumo__s1" / "trace.parquet").is_file()
+    assert (run_dir(tmp_path, Job(SCN, "sumo", 1)) / "trace.parquet").is_file()
 
 
 # ----------------------------------------------------------------------------------------------- suites

@@ -1,0 +1,214 @@
+"""The local backend: a small process pool of our own with crash isolation (``spawn``, one pipe per worker).
+
+libsumo holds one simulation per process, so every run executes in a worker process that the main process
+supervises. Each worker runs one job at a time and writes the run's result itself (trace, collisions and
+``summary.parquet`` last, each atomically), so an interrupted batch keeps every finished run.
+
+A run that raises is reported by its worker; a worker that dies (SIGKILL, segfault, ``os._exit``) is seen
+through its process sentinel; a run past the per-run timeout gets its worker killed. In each case the run
+is reported failed (``on_failed``), a fresh worker replaces the lost one, and the batch goes on.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+import multiprocessing.connection as mpc
+import os
+import signal
+import time
+import traceback
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from cosim.batch.backend import OnDone, OnFailed
+from cosim.batch.jobs import Job, ResultWriteError, execute_job, install_timers, remove_partial
+from cosim.runner import OutputError
+
+
+def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the supervisor decides when workers stop
+    t0 = time.perf_counter()
+    import cosim.runner  # noqa: F401  (the heavy imports, once per worker)
+    from agents.registry import controller_names
+
+    controller_names()
+    install_timers()
+    conn.send(("ready", os.getpid(), time.perf_counter() - t0))
+    while True:
+        try:
+            job = conn.recv()
+        except (EOFError, OSError):
+            return  # the supervisor is gone
+        if job is None:
+            return
+        try:
+            summary, timings, _ = execute_job(job, out_dir)
+            msg: tuple[Any, ...] = ("done", summary, timings)
+        except ResultWriteError as exc:
+            msg = ("write_error", str(exc.strerror), "")
+        except BaseException as exc:  # noqa: BLE001 - everything a run raises is that run's failure
+            msg = ("error", f"{type(exc).__name__}: {exc}", traceback.format_exc())
+        try:
+            conn.send(msg)
+        except (BrokenPipeError, OSError):
+            return
+
+
+def _signal_reason(exitcode: int | None) -> str:
+    if exitcode is None:
+        return "worker process died"
+    if exitcode < 0:
+        try:
+            name = signal.Signals(-exitcode).name
+        except ValueError:
+            name = f"signal {-exitcode}"
+        return f"worker process killed by {name}"
+    return f"worker process exited with code {exitcode}"
+
+
+# ----------------------------------------------------------------------------------------------- local pool
+
+
+class _Worker:
+    def __init__(self, ctx: Any, out_dir: Path, idx: int) -> None:
+        self.conn, child = ctx.Pipe(duplex=True)
+        self.proc = ctx.Process(target=_worker_main, args=(child, str(out_dir)), name=f"cosim-batch-{idx}",
+                                daemon=True)
+        self.t_spawn = time.perf_counter()
+        self.proc.start()
+        child.close()
+        self.ready = False
+        self.start_s = float("nan")
+        self.job: Job | None = None
+        self.t_job = 0.0
+        self.tasks = 0
+        self.first_job = True
+
+    @property
+    def alive(self) -> bool:
+        return self.proc.exitcode is None
+
+    def dispatch(self, job: Job) -> None:
+        self.job, self.t_job = job, time.perf_counter()
+        self.conn.send(job)
+
+    def kill(self) -> None:
+        with contextlib.suppress(Exception):
+            self.proc.kill()
+        self.proc.join(5)
+        with contextlib.suppress(Exception):
+            self.conn.close()
+
+    def retire(self) -> None:
+        with contextlib.suppress(Exception):
+            self.conn.send(None)
+        self.proc.join(5)
+        if self.proc.exitcode is None:
+            self.kill()
+        with contextlib.suppress(Exception):
+            self.conn.close()
+
+
+def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float | None,
+              max_tasks_per_child: int | None, on_done: OnDone, on_failed: OnFailed) -> None:
+    """Run ``jobs`` in ``workers`` crash-isolated processes; each worker writes its run's files."""
+    ctx = mp.get_context("spawn")
+    pending = deque(jobs)
+    pool: list[_Worker] = []
+    counter = 0
+
+    def spawn() -> _Worker:
+        nonlocal counter
+        counter += 1
+        return _Worker(ctx, out_dir, counter)
+
+    try:
+        pool = [spawn() for _ in range(min(workers, len(pending)))]
+        while pending or any(w.job is not None for w in pool):
+            for w in pool:
+                if w.job is None and pending and w.alive:
+                    w.dispatch(pending.popleft())
+            waitables: list[Any] = [w.conn for w in pool] + [w.proc.sentinel for w in pool]
+            mpc.wait(waitables, timeout=0.2)
+            now = time.perf_counter()
+            for i, w in enumerate(pool):
+                replace_it = False
+                while True:
+                    try:
+                        if not w.conn.poll():
+                            break
+                        msg = w.conn.recv()
+                    except (EOFError, OSError):
+                        break
+                    if msg[0] == "ready":
+                        w.ready, w.start_s = True, now - w.t_spawn
+                        if w.job is not None:
+                            w.t_job = now  # the timeout counts from when the worker could start the run
+                    elif msg[0] == "write_error":
+                        raise OutputError(msg[1])
+                    elif msg[0] in ("done", "error") and w.job is not None:
+                        job, wall = w.job, now - w.t_job
+                        w.job, w.tasks = None, w.tasks + 1
+                        if msg[0] == "done":
+                            timings = dict(msg[2])
+                            timings["process_start_s"] = w.start_s if w.first_job else 0.0
+                            timings["roundtrip_s"] = wall
+                            on_done(job, msg[1], timings)
+                        else:
+                            on_failed(job, f"raised {msg[1]}", wall)
+                        w.first_job = False
+                if not w.alive:
+                    w.proc.join(1)
+                    if w.job is not None:
+                        on_failed(w.job, _signal_reason(w.proc.exitcode), now - w.t_job)
+                        w.job = None
+                    replace_it = True
+                elif w.job is not None and timeout_s is not None and w.ready and now - w.t_job > timeout_s:
+                    job = w.job
+                    w.job = None
+                    w.kill()
+                    on_failed(job, f"timed out after {timeout_s:g} s (worker killed)", now - w.t_job)
+                    replace_it = True
+                elif w.job is None and max_tasks_per_child and w.tasks >= max_tasks_per_child:
+                    w.retire()
+                    replace_it = True
+                if replace_it:
+                    with contextlib.suppress(Exception):
+                        w.conn.close()
+                    idle = sum(x.job is None and x.alive for j, x in enumerate(pool) if j != i)
+                    if len(pending) > idle:
+                        pool[i] = spawn()  # else the dead worker is dropped below
+            pool = [w for w in pool if w.alive or w.job is not None]
+            if pending and not pool:
+                pool = [spawn()]
+    finally:
+        # idle workers have written everything they finished: stopping them is safe and fast (no interpreter
+        # shutdown to wait for); busy ones (an interrupt) lose only their unfinished run
+        for w in pool:
+            with contextlib.suppress(Exception):
+                w.proc.terminate()
+        for w in pool:
+            w.proc.join(2)
+            if w.proc.exitcode is None:
+                w.kill()
+            with contextlib.suppress(Exception):
+                w.conn.close()
+            if w.job is not None:
+                remove_partial(out_dir, w.job)  # a worker stopped mid-write leaves its temporary file
+
+
+@dataclass(frozen=True)
+class LocalBackend:
+    """Worker processes on this machine (the default)."""
+
+    workers: int
+    max_tasks_per_child: int | None = None
+    name: str = "local"
+
+    def run(self, jobs: Sequence[Job], out_dir: Path, timeout_s: float | None, on_done: OnDone,
+            on_failed: OnFailed) -> None:
+        run_local(jobs, out_dir, self.workers, timeout_s, self.max_tasks_per_child, on_done, on_failed)

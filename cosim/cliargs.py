@@ -1,0 +1,97 @@
+"""Argument types of the ``cosim`` command line: each refuses a bad value with one line, before any work.
+
+``argparse`` calls them on the raw string; an :class:`argparse.ArgumentTypeError` becomes
+``cosim: error: argument --NAME: reason`` and exit status 2 (see :class:`CliParser`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import NoReturn
+
+MAX_SEED = 2**31 - 1  # SUMO's --seed is a C int
+MAX_DURATION_S = 1e7  # longest episode accepted [s] (115 days; SUMO's clock ends near 9.2e12 s)
+
+
+class CliParser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line, ``cosim: error: ...``, and exit status 2 (no usage dump)."""
+
+    def error(self, message: str) -> NoReturn:
+        print(f"cosim: error: {' '.join(message.split())} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
+
+
+def _number(text: str, kind: type[int] | type[float]) -> float:
+    try:
+        v = kind(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected {'an integer' if kind is int else 'a number'} (got {text!r})") from None
+    if isinstance(v, float) and not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"must be finite (got {text!r})")
+    return v
+
+
+def positive_float(text: str) -> float:
+    """A finite number > 0."""
+    v = float(_number(text, float))
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0 (got {text!r})")
+    return v
+
+
+def nonneg_float(text: str) -> float:
+    """A finite number >= 0."""
+    v = float(_number(text, float))
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0 (got {text!r})")
+    return v
+
+
+def unit_float(text: str) -> float:
+    """A number in [0, 1] (a probability, a noise scale)."""
+    v = float(_number(text, float))
+    if not 0.0 <= v <= 1.0:
+        raise argparse.ArgumentTypeError(f"must be in [0, 1] (got {text!r})")
+    return v
+
+
+def duration(text: str) -> float:
+    """An episode duration [s]: > 0 and at most :data:`MAX_DURATION_S`."""
+    v = positive_float(text)
+    if v > MAX_DURATION_S:
+        raise argparse.ArgumentTypeError(f"must be at most {MAX_DURATION_S:g} s (got {text!r})")
+    return v
+
+
+def positive_int(text: str) -> int:
+    """An integer >= 1."""
+    v = int(_number(text, int))
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1 (got {text!r})")
+    return v
+
+
+def nonneg_int(text: str) -> int:
+    """An integer >= 0."""
+    v = int(_number(text, int))
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0 (got {text!r})")
+    return v
+
+
+def seed(text: str) -> int:
+    """A SUMO / traffic seed in [0, 2**31 - 1]."""
+    v = int(_number(text, int))
+    if not 0 <= v <= MAX_SEED:
+        raise argparse.ArgumentTypeError(f"must be in [0, {MAX_SEED}] (got {text!r})")
+    return v
+
+
+def threads(text: str) -> int:
+    """A thread or worker count in [1, 256]."""
+    v = positive_int(text)
+    if v > 256:
+        raise argparse.ArgumentTypeError(f"must be at most 256 (got {text!r})")
+    return v
