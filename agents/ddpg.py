@@ -29,6 +29,7 @@ plain dict of state_dicts + metadata written with ``torch.save`` atomically and 
 from __future__ import annotations
 
 import dataclasses
+import io
 import math
 import os
 import tempfile
@@ -454,10 +455,12 @@ def save_checkpoint(path: str | os.PathLike[str], learner_or_actor: DDPG | Actor
             updates=learner_or_actor.updates,
         )
     path.parent.mkdir(parents=True, exist_ok=True)
+    buf = io.BytesIO()
+    torch.save(payload, buf)  # in memory first: a full disk is then a plain OSError (ENOSPC), not torch's own
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
-            torch.save(payload, f)
+            f.write(buf.getbuffer())
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)

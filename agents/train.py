@@ -46,6 +46,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 import tempfile
 import time
 from dataclasses import dataclass
@@ -66,6 +67,7 @@ from agents.ddpg import (
     set_num_threads,
 )
 from cosim import __version__ as COSIM_VERSION
+from cosim import cliargs
 from cosim.env import LoopTrackEnv
 from cosim.observation import normalisation, observation_layout
 
@@ -473,8 +475,34 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
 
 # --------------------------------------------------------------------------------------------- CLI
 def cmd_train(args: argparse.Namespace) -> int:
-    ddpg_over = json.loads(args.ddpg) if args.ddpg else {}
-    cfg = TrainConfig(
+    """``cosim train``: bad arguments are one line and exit 2 before anything runs; a full disk or a folder
+    that cannot be written mid-run is one line and exit 1, with the last checkpoint kept."""
+    from agents.ddpg import CheckpointError
+    from cosim.runner import check_writable
+
+    try:
+        ddpg_over = json.loads(args.ddpg) if args.ddpg else {}
+    except json.JSONDecodeError as exc:
+        raise CheckpointError(f"--ddpg: not JSON ({exc.msg} at character {exc.pos})") from None
+    if not isinstance(ddpg_over, dict):
+        raise CheckpointError(f"--ddpg: expected a JSON object like '{{\"batch_size\": 64}}' (got {args.ddpg!r})")
+    try:
+        cfg = _train_config(args, ddpg_over)
+    except (TypeError, ValueError) as exc:
+        raise CheckpointError(f"cosim train: {exc}") from None
+    check_writable(Path(args.out))
+    try:
+        res = train(cfg, Path(args.out), resume=Path(args.resume) if args.resume else None)
+    except OSError as exc:
+        kept = Path(args.out) / CKPT_NAME
+        print(f"cosim: error: writing to {args.out} failed: {exc.strerror or exc}; the last checkpoint is "
+              f"{kept if kept.is_file() else 'not written yet'} (free space, then --resume {kept})", file=sys.stderr)
+        return 1
+    return _report(res)
+
+
+def _train_config(args: argparse.Namespace, ddpg_over: dict[str, Any]) -> TrainConfig:
+    return TrainConfig(
         track=args.track, steps=args.steps, seed=args.seed, random_start=not args.fixed_start,
         episode_s=args.episode_s, random_steps=args.random_steps, learning_starts=args.learning_starts,
         updates_per_step=args.updates_per_step, throttle_bias=args.throttle_bias, brake_prob=args.brake_prob,
@@ -482,7 +510,9 @@ def cmd_train(args: argparse.Namespace) -> int:
         eval_every=args.eval_every, log_every=args.log_every, checkpoint_every=args.checkpoint_every,
         num_threads=args.num_threads, reuse_sumo=not args.slow_reset, progress=not args.no_progress, ddpg=ddpg_over,
     )
-    res = train(cfg, Path(args.out), resume=Path(args.resume) if args.resume else None)
+
+
+def _report(res: TrainResult) -> int:
     fc = f"{res.first_clean_lap_wall_s:.0f} s (step {res.first_clean_lap_step})" if res.first_clean_lap_wall_s \
         is not None else "never"
     print(f"steps {res.steps}  updates {res.updates}  wall {res.wall_s:.0f} s  updates/s {res.updates_per_s:.0f}  "
@@ -498,24 +528,24 @@ def add_train_command(sub: argparse._SubParsersAction) -> None:
     d = TrainConfig()
     p = sub.add_parser("train", help="train the DDPG policy on an empty looped track")
     p.add_argument("--track", default=d.track, help="training scenario (default %(default)s)")
-    p.add_argument("--steps", type=int, default=d.steps, help="total env steps (default %(default)s)")
-    p.add_argument("--seed", type=int, default=d.seed)
+    p.add_argument("--steps", type=cliargs.nonneg_int, default=d.steps, help="total env steps (default %(default)s)")
+    p.add_argument("--seed", type=cliargs.seed, default=d.seed)
     p.add_argument("--out", type=Path, required=True, help="output folder (checkpoints, log.parquet)")
     p.add_argument("--resume", type=Path, default=None, help="learner checkpoint to continue from")
     p.add_argument("--fixed-start", action="store_true", help="always start at the scenario's start")
-    p.add_argument("--episode-s", type=float, default=d.episode_s, help="training episode cut [s], 0 = scenario's")
-    p.add_argument("--random-steps", type=int, default=d.random_steps)
-    p.add_argument("--learning-starts", type=int, default=d.learning_starts)
-    p.add_argument("--updates-per-step", type=float, default=d.updates_per_step)
-    p.add_argument("--throttle-bias", type=float, default=d.throttle_bias)
-    p.add_argument("--brake-prob", type=float, default=d.brake_prob)
-    p.add_argument("--eps-start", type=float, default=d.eps_start)
-    p.add_argument("--eps-end", type=float, default=d.eps_end)
-    p.add_argument("--eps-decay-steps", type=int, default=d.eps_decay_steps)
-    p.add_argument("--eval-every", type=int, default=d.eval_every)
-    p.add_argument("--log-every", type=int, default=d.log_every)
-    p.add_argument("--checkpoint-every", type=int, default=d.checkpoint_every)
-    p.add_argument("--num-threads", type=int, default=d.num_threads)
+    p.add_argument("--episode-s", type=cliargs.nonneg_float, default=d.episode_s, help="training episode cut [s], 0 = scenario's")
+    p.add_argument("--random-steps", type=cliargs.nonneg_int, default=d.random_steps)
+    p.add_argument("--learning-starts", type=cliargs.nonneg_int, default=d.learning_starts)
+    p.add_argument("--updates-per-step", type=cliargs.nonneg_float, default=d.updates_per_step)
+    p.add_argument("--throttle-bias", type=cliargs.unit_float, default=d.throttle_bias)
+    p.add_argument("--brake-prob", type=cliargs.unit_float, default=d.brake_prob)
+    p.add_argument("--eps-start", type=cliargs.nonneg_float, default=d.eps_start)
+    p.add_argument("--eps-end", type=cliargs.nonneg_float, default=d.eps_end)
+    p.add_argument("--eps-decay-steps", type=cliargs.nonneg_int, default=d.eps_decay_steps)
+    p.add_argument("--eval-every", type=cliargs.nonneg_int, default=d.eval_every)
+    p.add_argument("--log-every", type=cliargs.positive_int, default=d.log_every)
+    p.add_argument("--checkpoint-every", type=cliargs.nonneg_int, default=d.checkpoint_every)
+    p.add_argument("--num-threads", type=cliargs.threads, default=d.num_threads)
     p.add_argument("--slow-reset", action="store_true", help="restart SUMO at every episode")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--ddpg", default="", help='JSON overrides of DDPGConfig, e.g. \'{"batch_size": 64}\'')

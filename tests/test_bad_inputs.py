@@ -67,11 +67,62 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     ("broken_toml.toml", "(syntax)", ("broken TOML", "line 2"), True),
     ("empty.toml", "(file)", ("empty",), False),
     ("not_utf8.toml", "(file)", ("not UTF-8",), False),
+    # names become folder names: nothing that leaves --out
+    ("name_escape.toml", "name", ("should match pattern", "'../../../escaped'"), True),
+    ("name_slash.toml", "name", ("should match pattern", "'a/b'"), False),
+    ("name_hidden.toml", "name", ("should match pattern", "'.hidden'"), False),
+    # SUMO options: simulation options only, nothing that writes a file
+    ("sumo_log_option.toml", "sumo.extra_options", ("'--log' is not allowed", "writes output"), True),
+    ("sumo_output_option.toml", "sumo.extra_options", ("'--tripinfo-output' is not allowed",), False),
+    ("sumo_save_configuration.toml", "sumo.extra_options", ("'--save-configuration' is not allowed",), False),
+    ("sumo_short_option.toml", "sumo.extra_options", ("'-c' is not allowed",), False),
+    ("sumo_path_value.toml", "sumo.extra_options", ("'../x.xml'", "no paths"), False),
+    ("sumo_positional.toml", "sumo.extra_options", ("'extra.rou.xml' is not an option",), False),
+    # values far beyond what SUMO or the model can hold
+    ("density_huge.toml", "traffic.density_per_km", ("less than or equal to 1000", "1e+306"), True),
+    ("speed_huge.toml", "ego.speed_mps", ("less than or equal to 100",), False),
+    ("duration_huge.toml", "duration_s", ("less than or equal to 10000000",), False),
+    ("seed_huge.toml", "seed", ("less than or equal to 2147483647",), False),
+    ("event_beyond_sumo_time.toml", "events[0].duration_s", ("less than or equal to 10000000", "1e+300"), True),
+    ("lane_weight_huge.toml", "traffic.lane_weights[0]", ("less than or equal to 1000000",), False),
+    ("speed_factor_huge.toml", "traffic.speed_factor", ("less than or equal to 5",), False),
+    # paths SUMO or the OS cannot take
+    ("net_with_comma.toml", "track", ("sq,uare.net.xml", "splits file names at ','"), True),
+    ("symlink_loop_track.toml", "track", ("loop_a.net.xml", "cannot resolve", "Symlink loop"), True),
 ]
 # paths that are not corpus files: (path relative to tests/, field, reason words)
 PATH_CASES: list[tuple[str, str, tuple[str, ...]]] = [
     ("bad_inputs/does_not_exist.toml", "(file)", ("no such file",)),
     ("bad_inputs", "(file)", ("is a directory",)),
+]
+
+
+# bad command-line arguments: (id, arguments, words of the one-line error); each must leave OUT empty
+ARG_CASES: list[tuple[str, tuple[str, ...], tuple[str, ...]]] = [
+    ("run_negative_duration", ("run", "oval_empty", "--duration", "-1"), ("--duration", "must be > 0")),
+    ("run_nan_duration", ("run", "oval_empty", "--duration", "nan"), ("--duration", "finite")),
+    ("run_huge_duration", ("run", "oval_empty", "--duration", "1e300"), ("--duration", "at most")),
+    ("run_negative_seed", ("run", "oval_empty", "--seed", "-1"), ("--seed", "[0, 2147483647]")),
+    ("run_text_seed", ("run", "oval_empty", "--seed", "one"), ("--seed", "an integer")),
+    ("batch_seeds_huge_range", ("batch", "oval_empty", "--controllers", "tracking", "--seeds", "0-200000"),
+     ("--seeds", "200001 seeds", "more than 10000")),
+    ("batch_seeds_beyond_int", ("batch", "oval_empty", "--controllers", "tracking", "--seeds", "0-99999999999"),
+     ("--seeds", "out of range")),
+    ("batch_seeds_negative", ("batch", "oval_empty", "--controllers", "tracking", "--seeds", "-3"), ("--seeds",)),
+    ("batch_zero_workers", ("batch", "oval_empty", "--controllers", "tracking", "--workers", "0"), ("--workers",)),
+    ("batch_negative_timeout", ("batch", "oval_empty", "--controllers", "tracking", "--timeout", "-1"),
+     ("--timeout", ">= 0")),
+    ("batch_negative_duration", ("batch", "oval_empty", "--controllers", "tracking", "--duration", "-1"),
+     ("--duration",)),
+    ("batch_unknown_controller", ("batch", "oval_empty", "--controllers", "tracking,nope"), ("'nope'",)),
+    ("train_negative_steps", ("train", "--steps", "-5"), ("--steps", ">= 0")),
+    ("train_bad_json", ("train", "--ddpg", "{bad"), ("--ddpg", "not JSON")),
+    ("train_json_not_object", ("train", "--ddpg", "[1]"), ("--ddpg", "JSON object")),
+    ("train_unknown_ddpg_key", ("train", "--ddpg", '{"colour": 1}'), ("unknown DDPGConfig keys", "colour")),
+    ("train_huge_layers", ("train", "--ddpg", '{"hidden": [60000, 60000]}'), ("hidden", "4096")),
+    ("train_log_every_zero", ("train", "--log-every", "0"), ("--log-every", ">= 1")),
+    ("train_zero_threads", ("train", "--num-threads", "0"), ("--num-threads", ">= 1")),
+    ("train_brake_prob", ("train", "--brake-prob", "2"), ("--brake-prob", "[0, 1]")),
 ]
 
 
@@ -86,6 +137,8 @@ CHECKPOINT_WORDS: dict[str, tuple[str, ...]] = {
     "no_actor": ("missing keys", "'actor'"),
     "bare_tensor": ("not a checkpoint of this project",),
     "directory": ("is a directory",),
+    "huge_layers_in_config": ("hidden must be two sizes in [1, 4096]", "60000"),
+    "config_larger_than_tensors": ("'fc1.weight'", "(32, 29)", "(4000, 29)"),
 }
 
 
@@ -123,6 +176,14 @@ def _make_checkpoints(folder: Path) -> dict[str, tuple[Path, tuple[str, ...]]]:
     torch.save(torch.zeros(3), folder / "tensor.pt")
     cases["bare_tensor"] = (folder / "tensor.pt", CHECKPOINT_WORDS["bare_tensor"])
     cases["directory"] = (folder, CHECKPOINT_WORDS["directory"])
+    # a small file whose config asks for 60,000-unit layers (14 GB if built before checking)
+    payload = torch.load(small, weights_only=True)
+    payload["config"]["hidden"] = [60_000, 60_000]
+    torch.save(payload, folder / "huge.pt")
+    cases["huge_layers_in_config"] = (folder / "huge.pt", CHECKPOINT_WORDS["huge_layers_in_config"])
+    payload["config"]["hidden"] = [4000, 4000]  # allowed sizes, but not what the tensors hold: refused unbuilt
+    torch.save(payload, folder / "big.pt")
+    cases["config_larger_than_tensors"] = (folder / "big.pt", CHECKPOINT_WORDS["config_larger_than_tensors"])
     return cases
 
 
@@ -140,6 +201,15 @@ def results(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[subproc
         jobs[f"check:{rel}"] = (("check", str(HERE / rel)), None)
         out = tmp / f"out_path_{Path(rel).name}"
         jobs[f"run:{rel}"] = (("run", str(HERE / rel), "--controller", "tracking", "--out", str(out)), out)
+    for key, args, _words in ARG_CASES:
+        out = tmp / f"out_arg_{key}"
+        jobs[f"arg:{key}"] = ((*args, "--out", str(out)), out)
+    text_pt = tmp / "text.pt"
+    text_pt.write_text("not a checkpoint\n")
+    out = tmp / "out_batch_text_policy"
+    jobs["arg:batch_text_policy"] = (("batch", "oval_empty", "--controllers", "fusion", "--policy", str(text_pt),
+                                      "--out", str(out)), out)
+    jobs["arg:train_out_dev_null"] = (("train", "--steps", "5", "--out", "/dev/null"), None)
     ckpt = tmp / "ckpt"
     ckpt.mkdir()
     for key, (path, _words) in _make_checkpoints(ckpt).items():
@@ -191,6 +261,26 @@ def test_bad_path_is_one_clear_line(results: dict, rel: str, field: str, words: 
             _assert_nothing_written(out)
 
 
+@pytest.mark.parametrize(("key", "args", "words"), ARG_CASES, ids=[c[0] for c in ARG_CASES])
+def test_bad_argument_is_one_line_before_any_work(results: dict, key: str, args: tuple[str, ...],
+                                                  words: tuple[str, ...]) -> None:
+    res, out = results[f"arg:{key}"]
+    _assert_one_line_error(res, words)
+    _assert_nothing_written(out)
+
+
+def test_batch_refuses_an_unusable_policy_up_front(results: dict) -> None:
+    """Not one failed run per job: the checkpoint is refused before the batch starts."""
+    res, out = results["arg:batch_text_policy"]
+    _assert_one_line_error(res, ("text.pt", "not a PyTorch checkpoint"))
+    _assert_nothing_written(out)
+
+
+def test_train_into_a_file_is_refused(results: dict) -> None:
+    res, _ = results["arg:train_out_dev_null"]
+    _assert_one_line_error(res, ("/dev/null", "cannot be written"))
+
+
 CHECKPOINT_CASES = list(CHECKPOINT_WORDS)
 
 
@@ -210,7 +300,7 @@ def test_corpus_is_complete() -> None:
     listed = {c[0] for c in SCENARIO_CASES}
     on_disk = {p.name for p in CORPUS.glob("*.toml")}
     assert on_disk == listed
-    assert len(SCENARIO_CASES) + len(PATH_CASES) + len(CHECKPOINT_CASES) >= 25
+    assert len(SCENARIO_CASES) + len(PATH_CASES) + len(CHECKPOINT_CASES) + len(ARG_CASES) >= 100
 
 
 def test_a_good_scenario_on_the_corpus_net_runs(tmp_path: Path) -> None:
