@@ -244,12 +244,14 @@ def test_small_suite_of_our_own_and_cli_errors(tmp_path: Path) -> None:
     p.write_text('scenarios = ["oval_empty", "narrow_empty"]\ncontrollers = ["tracking"]\nseeds = "2-3"\n'
                  "duration_s = 5\n")
     jobs, name = resolve_targets([str(p)], None, None, None)
-    assert name == "mine" and [j.run_id for j in jobs] == [
-        "oval_empty__tracking__s2", "oval_empty__tracking__s3", "narrow_empty__tracking__s2",
-        "narrow_empty__tracking__s3"]
+    assert name == "mine" and [(j.name, j.controller, j.seed) for j in jobs] == [
+        ("oval_empty", "tracking", 2), ("oval_empty", "tracking", 3), ("narrow_empty", "tracking", 2),
+        ("narrow_empty", "tracking", 3)]
+    assert all(j.run_id == f"{j.name}-{j.run_hash[:8]}__tracking__s{j.seed}" for j in jobs)
     assert all(j.duration_s == 5.0 for j in jobs)
     jobs, _ = resolve_targets([str(p), "oval_traffic30"], "sumo", "1", 7.0)
-    assert [j.run_id for j in jobs][-1] == "oval_traffic30__sumo__s1" and len(jobs) == 3
+    assert jobs[-1].run_id.startswith("oval_traffic30-") and jobs[-1].run_id.endswith("__sumo__s1")
+    assert len(jobs) == 3
     for args in (["nosuch_thing", "--controllers", "tracking"], ["smoke", "--seeds", "3-1"],
                  ["smoke", "--controllers", "tracking,bogus"], ["oval_empty"]):
         proc = subprocess.run([sys.executable, "-m", "cosim.cli", "batch", *args, "--out", str(tmp_path / "x")],

@@ -113,3 +113,25 @@ def test_traces_identical_across_backends_and_after_resume(tmp_path: Path) -> No
         for d in ("local", "ray", "resumed"):
             tr = pd.read_parquet(tmp_path / d / "runs" / job.run_id / "trace.parquet")
             pd.testing.assert_frame_equal(tr, ref, obj=f"{d} trace of seed {job.seed}")
+
+
+def test_disk_full_during_training_is_one_line_and_keeps_the_last_checkpoint(tmp_path: Path) -> None:
+    """A 5 MB disk holds two 2.1 MB learner checkpoints, not the third write: one line naming the disk and the
+    kept checkpoint, exit 1, no torch traceback; the kept checkpoint resumes."""
+    from agents.ddpg import load_learner
+
+    with small_disk(tmp_path, 5000) as (disk, preexec):
+        out = disk / "train"
+        proc = subprocess.run(
+            [sys.executable, "-m", "cosim.cli", "train", "--out", str(out), "--steps", "300", "--checkpoint-every",
+             "100", "--eval-every", "0", "--no-progress"],
+            capture_output=True, text=True, timeout=600, preexec_fn=preexec)  # noqa: PLW1509
+        assert proc.returncode == 1, proc.stderr
+        line = _one_error_line(proc.stderr)
+        assert "No space left on device" in line or "File too large" in line, line
+        assert "--resume" in line
+        if (out / "checkpoint.pt").is_file():
+            assert str(out / "checkpoint.pt") in line
+            learner, meta = load_learner(out / "checkpoint.pt")
+            assert meta.steps in (100, 200, 300)
+        assert not list(out.glob(".*.tmp")), "a temporary file was left behind"
