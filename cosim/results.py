@@ -4,9 +4,15 @@
     r = results.load("runs/paper")
     r.by_scenario[["scenario", "controller", "collisions_per_run_mean", "collisions_per_run_ci95"]]
     tr = r.trace("paper_c_close_opponent", "fusion", 0)
+    all_fusion = r.traces(controller="fusion")          # every fusion run's trace, one frame
+    all_fusion.groupby(["scenario", "seed"])["speed"].mean()
+    tr.attrs["units"]["speed"]                          # 'm/s' (see TRACE_UNITS)
+
+Every trace carries its run keys (``scenario``, ``controller``, ``seed`` columns) and the unit of each column
+(``DataFrame.attrs["units"]``, from :data:`TRACE_UNITS`).
 
 Aggregates are over seeds, per (scenario, controller), over the runs that finished (status other than
-``failed``). Each metric has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
+``failed``). Each aggregated metric of the registry (:mod:`cosim.metrics`) has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
 interval of the mean from Student's t distribution (``scipy.stats.t``, n-1 degrees of freedom, the sample
 standard deviation); NaN with fewer than two runs. The share of runs with a collision uses the same t
 interval on the 0/1 indicator (for small n a Wilson interval would be tighter near 0 and 1).
@@ -21,14 +27,19 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-NO_TTC = 1e8  # the trace stores 1e9 where no vehicle closes in; min_ttc_s at or above this means "none"
+from cosim.metrics import aggregated
 
-# name in by_scenario -> how it is computed from one summary row
-METRICS: tuple[str, ...] = (
-    "collisions_per_run", "collisions_per_km", "collision_share", "offroad_per_run",
-    "lat_dev_mean_m", "lat_dev_rms_m", "lat_dev_max_m", "heading_err_mean_rad", "speed_mean_mps",
-    "min_gap_m", "min_ttc_s",
-)
+TRACE_UNITS: dict[str, str] = {
+    "time": "s", "x": "m", "y": "m", "yaw": "rad", "speed": "m/s", "vx": "m/s", "vy": "m/s", "s": "m",
+    "e": "m", "heading_error": "rad", "track_pos": "-", "progress_m": "m", "laps": "-", "steer": "-",
+    "accel": "-", "gear": "-", "rpm": "1/min", "nearest_gap_m": "m", "nearest_id": "", "ttc_s": "s",
+    "n_neighbours": "-", "contact": "", "collision": "bool", "offroad": "bool", "invalid_input": "bool",
+    "events": "", "reward": "-", "scenario": "", "controller": "", "seed": "",
+    "delta_l": "-", "tau_l": "-", "delta_f": "-", "tau_f": "-", "delta_p": "-", "tau_p": "-",
+    "alpha": "-", "beta": "-", "lam": "-",
+}
+"""Unit of each trace column ("-" dimensionless, "" a label); controllers may add further columns."""
+RUN_KEYS = ("scenario", "controller", "seed")
 
 
 def _t_quantile(n: int) -> float:
@@ -54,25 +65,8 @@ def mean_ci95(values: pd.Series | np.ndarray) -> tuple[float, float, int]:
 
 
 def per_run_metrics(summary: pd.DataFrame) -> pd.DataFrame:
-    """The per-run values that are aggregated (one row per summary row)."""
-    s = summary
-    coll = pd.to_numeric(s["collisions"], errors="coerce")
-    km = pd.to_numeric(s["distance_m"], errors="coerce") / 1000.0
-    ttc = pd.to_numeric(s["min_ttc_s"], errors="coerce")
-    gap = pd.to_numeric(s["min_gap_m"], errors="coerce")
-    return pd.DataFrame({
-        "collisions_per_run": coll,
-        "collisions_per_km": (coll / km).where(km > 0),
-        "collision_share": (coll > 0).astype(float).where(coll.notna()),
-        "offroad_per_run": pd.to_numeric(s["offroad_events"], errors="coerce"),
-        "lat_dev_mean_m": pd.to_numeric(s["lat_dev_mean_m"], errors="coerce"),
-        "lat_dev_rms_m": pd.to_numeric(s["lat_dev_rms_m"], errors="coerce"),
-        "lat_dev_max_m": pd.to_numeric(s["lat_dev_max_m"], errors="coerce"),
-        "heading_err_mean_rad": pd.to_numeric(s["heading_err_mean_rad"], errors="coerce"),
-        "speed_mean_mps": pd.to_numeric(s["speed_mean_mps"], errors="coerce"),
-        "min_gap_m": gap.where(np.isfinite(gap) & (gap < NO_TTC)),
-        "min_ttc_s": ttc.where(ttc < NO_TTC),
-    }, index=s.index)
+    """The per-run values that are aggregated (one row per summary row, a column per aggregated metric)."""
+    return pd.DataFrame({m.name: m.run_values(summary) for m in aggregated()}, index=summary.index)
 
 
 def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
@@ -81,8 +75,9 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     ``min_gap_m`` and ``min_ttc_s`` are averaged over the runs where they are defined (a run that never had
     a vehicle closing in has no TTC); ``*_n`` columns are not kept, except ``min_ttc_s_runs``.
     """
+    names = [m.name for m in aggregated()]  # the metrics registry (cosim.metrics)
     cols = ["scenario", "controller", "runs", "failed_runs", "error_runs", "seeds"]
-    for m in METRICS:
+    for m in names:
         cols += [f"{m}_mean", f"{m}_ci95"]
     cols.append("min_ttc_s_runs")
     if summary is None or len(summary) == 0:
@@ -96,7 +91,7 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
             "scenario": scn, "controller": ctrl, "runs": len(g), "failed_runs": int((~done).sum()),
             "error_runs": int((g["status"] == "error").sum()), "seeds": int(g["seed"].nunique()),
         }
-        for m in METRICS:
+        for m in names:
             mean, ci, n = mean_ci95(pr[m])
             row[f"{m}_mean"], row[f"{m}_ci95"] = mean, ci
             if m == "min_ttc_s":
@@ -164,7 +159,27 @@ class Results:
         p = self.run_dir(scenario, controller, seed, scenario_file) / "trace.parquet"
         if not p.is_file():
             raise FileNotFoundError(f"{p}: no trace for {scenario}/{controller}/seed {seed}")
-        return _read_parquet(p)
+        tr = _read_parquet(p)
+        for key, value in zip(RUN_KEYS, (scenario, controller, int(seed)), strict=True):
+            tr.insert(RUN_KEYS.index(key), key, value)
+        tr.attrs["units"] = {c: TRACE_UNITS.get(c, "") for c in tr.columns}
+        return tr
+
+    def traces(self, scenario: str | None = None, controller: str | None = None,
+               seeds: list[int] | None = None) -> pd.DataFrame:
+        """The traces of every run with a trace that matches, concatenated (run keys in the first columns)."""
+        runs = self.runs(scenario, controller)
+        if seeds is not None:
+            runs = runs[runs["seed"].isin(list(seeds))]
+        frames = []
+        for scn, ctrl, seed in runs[list(RUN_KEYS)].itertuples(index=False):
+            if (self.run_dir(scn, ctrl, seed) / "trace.parquet").is_file():
+                frames.append(self.trace(scn, ctrl, seed))
+        if not frames:
+            return pd.DataFrame(columns=list(RUN_KEYS))
+        out = pd.concat(frames, ignore_index=True)
+        out.attrs["units"] = {c: TRACE_UNITS.get(c, "") for c in out.columns}
+        return out
 
     def collisions(self, scenario: str, controller: str, seed: int,
                    scenario_file: str | None = None) -> pd.DataFrame:

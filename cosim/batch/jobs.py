@@ -27,6 +27,7 @@ from typing import Any
 
 import pandas as pd
 
+from agents.registry import ControllerSource, controller_source
 from cosim import __version__
 from cosim.metrics import SUMMARY_COLUMNS
 from cosim.runner import OutputError
@@ -84,6 +85,7 @@ class Job:
     run_hash: str = ""  # of the scenario's resolved path and content (the run id's hash)
     scenario_file: str = ""
     policy_sha256: str = ""
+    controller_source: ControllerSource | None = None  # imported by the worker so `controller` resolves there
     inputs: JobInputs | None = field(default=None, compare=False, repr=False)  # for workers without our disk
 
     def __post_init__(self) -> None:
@@ -123,8 +125,9 @@ class Job:
 def scenario_files(scenario: str) -> tuple[Path, Path | None]:
     """(resolved scenario file, resolved user net or None) of a scenario name or path."""
     from cosim.scenario import load_scenario, resolve_scenario_path
+    from cosim.variation import split_variant
 
-    path = resolve_scenario_path(scenario).resolve()
+    path = resolve_scenario_path(split_variant(scenario)[0]).resolve()
     scn = load_scenario(path)
     net = Path(scn.track) if scn.track.endswith(".net.xml") else None
     return path, net
@@ -133,14 +136,16 @@ def scenario_files(scenario: str) -> tuple[Path, Path | None]:
 def scenario_identity(scenario: str) -> dict[str, Any]:
     """name, content hash, run hash (path + content), file and duration of a scenario."""
     from cosim.scenario import load_scenario
+    from cosim.variation import VARIANT_SEP, split_variant
 
     path, net = scenario_files(scenario)
-    scn = load_scenario(path)
+    scn = load_scenario(scenario)
+    variant = str(scenario).rpartition(VARIANT_SEP)[2] if split_variant(scenario)[1] else ""
     content = hashlib.sha256(path.read_bytes())
     if net is not None:
         content.update(b"\0net\0" + net.read_bytes())
     digest = content.hexdigest()
-    run_hash = hashlib.sha256(f"{path}\0{digest}".encode()).hexdigest()
+    run_hash = hashlib.sha256(f"{path}\0{variant}\0{digest}".encode()).hexdigest()
     return {"name": scn.name, "scenario_sha256": digest, "run_hash": run_hash, "scenario_file": str(path),
             "duration_s": scn.duration_s}
 
@@ -203,6 +208,7 @@ def make_jobs(
             if validate:
                 raise
     pol = policy_identity(policy_path)
+    sources = {c: controller_source(c) for c in controllers}  # controllers registered outside the package
     jobs: list[Job] = []
     for s in scenarios:
         ident = idents.get(s)
@@ -212,7 +218,8 @@ def make_jobs(
         dur = duration_s if duration_s is not None else (ident or {}).get("duration_s")
         for c in controllers:
             for seed in seeds:
-                jobs.append(Job(s, c, int(seed), dur, policy_path, policy_sha256=pol, **extra))
+                jobs.append(Job(s, c, int(seed), dur, policy_path, policy_sha256=pol,
+                                controller_source=sources[c], **extra))
     return dedupe(jobs)
 
 
@@ -303,8 +310,10 @@ def _load_inputs(job: Job, workdir: Path) -> tuple[Any, str | None]:
     """The job's scenario (and policy path), from its carried contents or from its paths."""
     from cosim.scenario import load_scenario
 
+    if job.controller_source is not None:
+        job.controller_source.load()
     if job.inputs is None:
-        scn = load_scenario(job.scenario)
+        scn = load_scenario(job.scenario, seed=job.seed)  # the run seed samples the distributions
         if job.scenario_sha256:
             now = scenario_identity(job.scenario)["scenario_sha256"]
             if now != job.scenario_sha256:
@@ -317,7 +326,10 @@ def _load_inputs(job: Job, workdir: Path) -> tuple[Any, str | None]:
     if inp.net is not None:
         track_dir.mkdir(exist_ok=True)
         (track_dir / inp.net[0]).write_bytes(inp.net[1])
-    scn = load_scenario(src)
+    from cosim.variation import VARIANT_SEP, split_variant
+
+    ref = str(src) + (VARIANT_SEP + job.scenario.rpartition(VARIANT_SEP)[2] if split_variant(job.scenario)[1] else "")
+    scn = load_scenario(ref, seed=job.seed)
     overrides: dict[str, object] = {"name": inp.scenario_name, "source": job.scenario_file}
     if inp.net is not None:
         overrides["track"] = str(track_dir / inp.net[0])
