@@ -57,13 +57,15 @@ class JobInputs:
     """The contents a run reads (so a worker on another machine needs no shared filesystem).
 
     ``net`` is (file name, bytes) of a user net (None for a bundled track, which every install has);
-    ``policy`` the checkpoint's bytes (None for the shipped policy).
+    ``policy`` the checkpoint's bytes (None for the shipped policy), ``policy_sidecar`` its numpy sidecar's
+    (:mod:`agents.inference`; None without one), so that the worker drives without importing torch.
     """
 
     scenario_name: str
     scenario_text: bytes
     net: tuple[str, bytes] | None = None
     policy: bytes | None = None
+    policy_sidecar: bytes | None = None
 
 
 @dataclass(frozen=True)
@@ -163,10 +165,14 @@ def policy_identity(policy_path: str | None) -> str:
 
 def job_inputs(job: Job) -> JobInputs:
     """The contents ``job`` reads, for a worker that cannot rely on this machine's paths."""
+    from agents.inference import sidecar_path
+
     path, net = scenario_files(job.scenario)
+    side = sidecar_path(job.policy_path) if job.policy_path else None
     return JobInputs(
         job.name, path.read_bytes(), (net.name, net.read_bytes()) if net is not None else None,
         Path(job.policy_path).read_bytes() if job.policy_path else None,
+        side.read_bytes() if side is not None and side.is_file() and side != Path(job.policy_path or "") else None,
     )
 
 
@@ -335,8 +341,10 @@ def _load_inputs(job: Job, workdir: Path) -> tuple[Any, str | None]:
         overrides["track"] = str(track_dir / inp.net[0])
     policy = None
     if inp.policy is not None:
-        policy = str(workdir / "policy.pt")
+        policy = str(workdir / ("policy.npz" if str(job.policy_path).endswith(".npz") else "policy.pt"))
         Path(policy).write_bytes(inp.policy)
+        if inp.policy_sidecar is not None:  # used only if its hash matches the checkpoint's bytes
+            (workdir / "policy.npz").write_bytes(inp.policy_sidecar)
     return scn.with_overrides(**overrides), policy
 
 

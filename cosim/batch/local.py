@@ -1,4 +1,4 @@
-"""The local backend: a small process pool of our own with crash isolation (``spawn``, one pipe per worker).
+"""The local backend: a small process pool of our own with crash isolation (one pipe per worker).
 
 libsumo holds one simulation per process, so every run executes in a worker process that the main process
 supervises. Each worker runs one job at a time and writes the run's result itself (trace, collisions and
@@ -16,6 +16,7 @@ import multiprocessing as mp
 import multiprocessing.connection as mpc
 import os
 import signal
+import sys
 import time
 import traceback
 from collections import deque
@@ -31,6 +32,7 @@ from cosim.runner import OutputError
 
 def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the supervisor decides when workers stop
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # a forked worker has the supervisor's handler: not ours
     t0 = time.perf_counter()
     import cosim.runner  # noqa: F401  (the heavy imports, once per worker)
     from agents.registry import controller_names
@@ -56,6 +58,42 @@ def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
             conn.send(msg)
         except (BrokenPipeError, OSError):
             return
+
+
+START_METHOD_ENV = "COSIM_START_METHOD"
+PRELOAD = ["cosim.runner", "agents.controllers", "cosim.batch.jobs"]  # what a worker imports (forkserver)
+
+
+def start_method() -> str:
+    """How worker processes start: ``fork`` where it is safe, else ``forkserver`` (else ``spawn``).
+
+    ``fork`` copies this process, so a worker has every module this process already imported (pandas,
+    libsumo, the controllers: about 1 s of CPU each worker would spend importing) and is ready in
+    milliseconds. It is used on Linux when this process has not imported torch (whose thread pools do not
+    survive a fork) and holds no running SUMO simulation. Otherwise ``forkserver``: a fresh server process
+    imports :data:`PRELOAD` once and forks the workers from it. ``COSIM_START_METHOD`` (fork, forkserver,
+    spawn) overrides the choice. Results do not depend on it (tested).
+    """
+    forced = os.environ.get(START_METHOD_ENV, "").strip()
+    methods = mp.get_all_start_methods()
+    if forced:
+        if forced not in methods:
+            raise ValueError(f"{START_METHOD_ENV}={forced!r}: one of {', '.join(methods)}")
+        return forced
+    from cosim.session import libsumo_in_use
+
+    if "fork" in methods and sys.platform.startswith("linux") and "torch" not in sys.modules and not libsumo_in_use():
+        return "fork"
+    return "forkserver" if "forkserver" in methods else "spawn"
+
+
+def pool_context() -> Any:
+    """The multiprocessing context the pool starts its workers with (see :func:`start_method`)."""
+    method = start_method()
+    ctx = mp.get_context(method)
+    if method == "forkserver":
+        ctx.set_forkserver_preload(PRELOAD)
+    return ctx
 
 
 def _signal_reason(exitcode: int | None) -> str:
@@ -116,7 +154,7 @@ class _Worker:
 def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float | None,
               max_tasks_per_child: int | None, on_done: OnDone, on_failed: OnFailed) -> None:
     """Run ``jobs`` in ``workers`` crash-isolated processes; each worker writes its run's files."""
-    ctx = mp.get_context("spawn")
+    ctx = pool_context()
     pending = deque(jobs)
     pool: list[_Worker] = []
     counter = 0
