@@ -72,6 +72,10 @@ FULL = Settings()
 QUICK = Settings(cosim_steps=600, cosim_repeats=2, latency_steps=1500, latency_repeats=3, ddpg_updates=100,
                  ddpg_repeats=3, batch_runs=(2, 4), batch_duration_s=30.0, batch_repeats=2,
                  profile_steps=1500, profile_repeats=2)
+GOALS = Settings(vehicles=(0, 30), cosim_steps=600, cosim_repeats=3, latency_steps=1500, latency_repeats=3,
+                 ddpg_updates=100, ddpg_repeats=3, batch_runs=(2, 8), batch_vehicles=(30,), batch_duration_s=60.0,
+                 batch_repeats=2, profile_steps=1500, profile_repeats=2)
+"""The issue's goal figures only (30 vehicles; 2 and 8 runs of 60 s): what the README's table reports."""
 CONTROLLER = "fusion"
 PROFILE_VEHICLES = 30
 
@@ -713,13 +717,14 @@ def summary_rows(res: Results) -> pd.DataFrame:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="the ~2 minute version (fewer steps and repeats)")
+    ap.add_argument("--goals", action="store_true", help="only what the goals need (see GOALS), fewer repeats")
     ap.add_argument("--csv", type=Path, default=None, help="write every figure to this CSV file")
     ap.add_argument("--ddpg-before", default=None, metavar="REV",
                     help="also time the DDPG learner of git revision REV, interleaved (before/after a change)")
     ap.add_argument("--only", default="cosim,latency,ddpg,batch,profile",
                     help="comma-separated sections to run (default: all)")
     a = ap.parse_args(argv)
-    cfg = QUICK if a.quick else FULL
+    cfg = GOALS if a.goals else QUICK if a.quick else FULL
     only = {s.strip() for s in a.only.split(",") if s.strip()}
     unknown = only - {"cosim", "latency", "ddpg", "batch", "profile"}
     if unknown:

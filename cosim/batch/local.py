@@ -12,6 +12,8 @@ is reported failed (``on_failed``), a fresh worker replaces the lost one, and th
 from __future__ import annotations
 
 import contextlib
+import gc
+import importlib
 import multiprocessing as mp
 import multiprocessing.connection as mpc
 import os
@@ -38,7 +40,12 @@ def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
     from agents.registry import controller_names
 
     controller_names()
+    for name in PRELOAD:
+        importlib.import_module(name)
     install_timers()
+    # what exists now (inherited when forked) is never garbage: keep the collector off it, so it neither
+    # scans it on every full collection nor touches (and so copies) the pages shared with the supervisor
+    gc.freeze()
     conn.send(("ready", os.getpid(), time.perf_counter() - t0))
     while True:
         try:
@@ -61,7 +68,9 @@ def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
 
 
 START_METHOD_ENV = "COSIM_START_METHOD"
-PRELOAD = ["cosim.runner", "agents.controllers", "cosim.batch.jobs"]  # what a worker imports (forkserver)
+PRELOAD = ["cosim.runner", "agents.controllers", "cosim.batch.jobs", "pyarrow.parquet"]
+"""What every worker imports before its first run (once, in the supervisor, when workers fork; in the
+forkserver otherwise): the run's code, and pyarrow's Parquet writer, which pandas imports lazily."""
 
 
 def start_method() -> str:
@@ -93,6 +102,9 @@ def pool_context() -> Any:
     ctx = mp.get_context(method)
     if method == "forkserver":
         ctx.set_forkserver_preload(PRELOAD)
+    elif method == "fork":
+        for name in PRELOAD:  # imported here once, instead of in every worker
+            importlib.import_module(name)
     return ctx
 
 
