@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import tempfile
 import time
 from pathlib import Path
@@ -26,9 +27,12 @@ def measure(workers: int, runs: int, duration: float, controller: str, scenario:
             ok_status: tuple[str, ...] = ("ok",)) -> dict:
     """One batch of ``runs`` seeds; ``ok_status``: run statuses accepted (e.g. ``("ok", "lost")``)."""
     jobs = make_jobs([scenario], [controller], range(runs), duration_s=duration)
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     summary = run_batch(jobs, root / f"w{workers}", workers=workers, progress=False, timeout_s=None)
     wall = time.perf_counter() - t0
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # the workers (joined by run_batch)
+    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     assert summary["status"].isin(ok_status).all(), summary[["seed", "status", "error"]]
     t = summary.attrs["timings"]
     n = len(t)
@@ -49,6 +53,8 @@ def measure(workers: int, runs: int, duration: float, controller: str, scenario:
         # how busy the pool kept its workers: worker job time / (workers x wall); 1 = no idle worker time
         "worker_busy_share": float(t["job_s"].sum() / (workers * wall)),
         "sim_steps_per_s_per_worker": float(summary["steps"].mean() / t["stepping_s"].mean()),
+        # CPU the workers got: on a machine shared with other work, fewer cores than workers
+        "worker_cpu_s": cpu, "worker_cores_used": cpu / wall, "worker_cpu_s_per_run": cpu / n,
     }
 
 

@@ -167,15 +167,24 @@ def describe_machine(res: Results) -> None:
 # --------------------------------------------------------------------------------------------- 1. co-sim
 def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
     from benchmarks.cosim_speed import bare_steps_per_s, bench_scenario, cosim_steps_per_s
+    from cosim import geometry
 
     steps = cfg.cosim_steps
-    runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": []} for n in cfg.vehicles}
+    runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": [], "numpy_rays": []}
+                                               for n in cfg.vehicles}
     scns = {n: bench_scenario(n, steps) for n in cfg.vehicles}
+    compiled = geometry._rays
     for _ in range(cfg.cosim_repeats):  # interleaved: a load change hits the figure and its baseline alike
         for n in cfg.vehicles:
             r = runs[n]
             r["bare"].append(bare_steps_per_s(scns[n], steps))
             r["cosim"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
+            if compiled is not None and n == PROFILE_VEHICLES:  # before cosim/_rays.c: the numpy range finders
+                geometry._rays = None
+                try:
+                    r["numpy_rays"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
+                finally:
+                    geometry._rays = compiled
             with contextlib.redirect_stdout(io.StringIO()):  # TraCI's "Retrying in 1 seconds" while connecting
                 r["traci"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER, backend="traci"))
     out = {}
@@ -185,6 +194,11 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
         goal = n == PROFILE_VEHICLES
         res.add("cosim", f"{n} veh: co-sim (fusion, libsumo)", c, "steps/s", "bare libsumo, same traffic", b,
                 c / b, ">= 0.5" if goal else "", (c / b >= 0.5) if goal else None, headline=True)
+        if runs[n]["numpy_rays"]:
+            u = median(runs[n]["numpy_rays"])
+            res.add("cosim", f"{n} veh: co-sim with the numpy range finders (before the C loop)", u, "steps/s",
+                    "bare libsumo, same traffic", b, u / b, note=f"the compiled rays make the step {c / u:.2f}x faster",
+                    headline=True)
         res.add("cosim", f"{n} veh: co-sim over TraCI (the same loop)", t, "steps/s", "co-sim over libsumo", c,
                 t / c, note=f"libsumo is {c / t:.1f}x faster", headline=n == PROFILE_VEHICLES)
     res.add("cosim", "steps per run / repeats (median)", f"{steps} / {cfg.cosim_repeats}")
@@ -511,6 +525,11 @@ def section_batch(res: Results, cfg: Settings) -> None:
     res.add("batch", f"1 worker: {most} runs x {PROFILE_VEHICLES} veh ({dur})", one, "s wall")
     res.add("batch", f"2 workers: {most} runs x {PROFILE_VEHICLES} veh", two, "s wall", "1 worker", one,
             one / two, ">= 1.8 (speed-up)", one / two >= 1.8, note="ratio = speed-up of 2 workers")
+    cores = {w: median([m["worker_cores_used"] for m in info[(w, most, PROFILE_VEHICLES)]]) for w in (1, 2)}
+    cpu1, cpu2 = one * cores[1], two * cores[2]  # worker CPU seconds of the whole batch
+    res.add("batch", "  2 vs 1 worker with a core each (estimate: 2 x worker CPU 1 w / worker CPU 2 w)",
+            2.0 * cpu1 / cpu2, "", "", None, None, headline=True,
+            note="the wall speed-up where each worker has a core of its own; the supervisor's serial part aside")
     for c in ((1, most, PROFILE_VEHICLES), (2, most, PROFILE_VEHICLES)):
         ms = info[c]
         res.add("batch", f"  {c[0]} worker(s): process start per run", median([m["process_start_s"] for m in ms]),
@@ -518,6 +537,12 @@ def section_batch(res: Results, cfg: Settings) -> None:
                 median([m["process_start_s"] / m["stepping_s_per_run"] for m in ms]))
         res.add("batch", f"  {c[0]} worker(s): busy share of the workers", median([m["worker_busy_share"] for m in ms]),
                 "", "", None, None)
+        res.add("batch", f"  {c[0]} worker(s): cores the workers got (CPU s / wall s)",
+                median([m["worker_cores_used"] for m in ms]), "cores", "workers", float(c[0]),
+                median([m["worker_cores_used"] for m in ms]) / c[0], headline=True,
+                note="below the workers: other processes held the cores")
+        res.add("batch", f"  {c[0]} worker(s): worker CPU per run", median([m["worker_cpu_s_per_run"] for m in ms]),
+                "s", headline=True)
     r0 = min(cfg.batch_runs)
     base_wall = wl[(2, r0, PROFILE_VEHICLES)]
     for r in cfg.batch_runs:
