@@ -212,6 +212,8 @@ def run_search(cfg: SearchConfig) -> pd.DataFrame:
         for t in batch:
             values = {k: t.params[k] for k in space}
             raw_t = dict(raw)
+            if cfg.duration_s is not None:  # the found scenario replays the very run
+                raw_t["duration_s"] = cfg.duration_s
             raw_t["description"] = (f"search trial {t.number} of {nominal.name} for {cfg.controller}: "
                                     + str(raw.get("description", "")))
             trial_file(t.number).write_text(scenario_toml(raw_t, values, seed, f"{path.name} trial {t.number}",
@@ -257,7 +259,8 @@ def write_search_report(out: Path, trials: pd.DataFrame, cfg: SearchConfig, name
     ok = trials[trials["state"] == "COMPLETE"] if len(trials) else trials
     failed = ok[ok["failed"]] if len(ok) and "failed" in ok else ok.iloc[0:0]
     lines = [f"# Search: {name} x {cfg.controller}", "",
-             f"Sampler `{cfg.sampler}`, objective `{cfg.objective}` (maximised; failure threshold {threshold:g}), "
+             f"Sampler `{cfg.sampler}`, objective `{cfg.objective}` (maximised; failure: "
+             f"{'a collision' if cfg.objective == 'collision' else f'threshold {threshold:g}'}), "
              f"{len(trials)} runs ({len(ok)} complete).", ""]
     if len(ok):
         first = int(failed["trial"].min()) + 1 if len(failed) else None
