@@ -225,3 +225,24 @@ def test_search_writes_study_trials_found_resumes_and_a_found_scenario_replays(t
 
     s = load_suite(out / "found")
     assert s.controllers == ("tracking",) and len(s.scenarios) == len(found)
+
+
+def test_a_brake_event_decelerates_the_car_at_decel_mps2(tmp_path: Path) -> None:
+    from cosim.world import World
+
+    raw = Path(load_scenario("ncap_ccrb").source).read_text()
+    text = raw.replace("decel_mps2 = { uniform = [2.0, 6.0] }", "decel_mps2 = 3.0").replace(
+        "at_s = { uniform = [2.0, 5.0] }", "at_s = 1.0").replace("{ uniform = [16.5, 44.5] }", "60.0")
+    scn = load_scenario(_write(tmp_path, "b.toml", text))
+    world = World(scn, seed=0)
+    speeds = []
+    try:
+        world.reset()
+        for _ in range(40):  # 4 s: the brake fires at 1 s
+            world.step(0.0, 0.0)
+            speeds.append(world.session.ts.vehicle.getSpeed("lead"))
+    finally:
+        world.close()
+    assert speeds[5] == pytest.approx(13.89, abs=0.05)  # before the event
+    decel = (speeds[15] - speeds[35]) / 2.0  # 2 s of braking, well after its onset
+    assert decel == pytest.approx(3.0, abs=0.05)
