@@ -681,6 +681,11 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
     # episodes of at most 1000 steps (seeds 0, 1, ...): the fusion sometimes loses the road in long runs
     n_ep = max(1, math.ceil(cfg.profile_steps / 1000))
     ep_steps = math.ceil(cfg.profile_steps / n_ep)
+    from cosim import geometry
+
+    compiled = geometry._rays
+    rays_np: list[float] = []
+    rays_c: list[float] = []
     accs, walls, floors, bares = [], [], [], []  # per repeat: per-step figures
     done = []
     for _ in range(cfg.profile_repeats):  # interleaved with its two SUMO-only baselines
@@ -697,6 +702,14 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
             n_r += n
             floor_r += moved_ego_sumo_only(poses, seed) * n
             bare_r += n / bare_steps_per_s(bench_scenario(PROFILE_VEHICLES, ep_steps), n, seed)
+            if compiled is not None:  # the same episode with the numpy range finders (before cosim/_rays.c)
+                geometry._rays = None
+                try:
+                    acc_np, _, rows_np = profiled_run(ep_steps, seed=seed)
+                finally:
+                    geometry._rays = compiled
+                rays_np.append(acc_np["rays"] / len(rows_np))
+                rays_c.append(acc["rays"] / n)
         accs.append({k: v / n_r for k, v in acc_r.items()})
         walls.append(wall_r / n_r)
         floors.append(floor_r / n_r)
@@ -713,6 +726,10 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
             total_us, unattributed / total_us)
     cats["Python overhead"] = cats.get("Python overhead", 0.0) + unattributed
     res.add("profile", "step total (runner loop, instrumented)", total_us, "us/step")
+    if rays_np:
+        rc, rn = median(rays_c) * 1e6, median(rays_np) * 1e6
+        res.add("profile", "range finders: compiled loop (cosim/_rays.c) vs numpy, same episodes", rc, "us/step",
+                "numpy range finders", rn, rc / rn, headline=True, note=f"{rn / rc:.1f}x faster")
     for cat in sorted(cats, key=lambda c: -cats[c]):
         res.add("profile", f"by category: {cat}", cats[cat], "us/step", "step total", total_us, cats[cat] / total_us,
                 headline=True)
