@@ -51,6 +51,14 @@ def test_shipped_sidecar_is_current_and_matches_the_torch_actor() -> None:
     assert np.abs(policy.batch(x) - want).max() <= TOL
 
 
+def test_every_shipped_policy_has_a_current_sidecar() -> None:
+    """A shipped checkpoint without its sidecar would make every run with it import torch."""
+    shipped = sorted(DEFAULT_POLICY.parent.glob("*.pt"))
+    assert DEFAULT_POLICY in shipped
+    for pt in shipped:  # `cosim export-policy agents/policies/NAME.pt` writes a missing or stale one
+        read_sidecar(sidecar_path(pt), checkpoint=pt)
+
+
 def _learner_checkpoint(path: Path, seed: int) -> DDPG:
     learner = DDPG(DDPGConfig(seed=seed))
     save_checkpoint(path, learner, CheckpointMetadata(obs_layout=observation_layout()))
