@@ -10,6 +10,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from agents.base import Command, Controller
+from cosim.dynamics import VehicleParams
+from cosim.geometry import Track
 from cosim.sensors import TorcsSensors
 
 
@@ -21,6 +23,10 @@ class ControllerContext:
     target_speed_mps: float
     step_length_s: float
     policy_path: str | None = None
+    track: Track | None = None
+    """The loaded loop (curvature, speed limits, widths ahead); None when the controller is built without one."""
+    vehicle: VehicleParams | None = None
+    """The ego's vehicle parameters (friction ``mu``, size); None = the defaults."""
 
 
 Factory = Callable[[ControllerContext], Controller]
@@ -76,4 +82,4 @@ def _sumo(ctx: ControllerContext) -> Controller:
 
 def _load_builtin() -> None:
     # the built-in controllers register themselves on import
-    from agents import controllers  # noqa: F401
+    from agents import controllers, idm_stanley, safe_controllers  # noqa: F401

@@ -12,10 +12,12 @@ import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any, cast
 
 import pandas as pd
 
 from agents.registry import ControllerContext, make_controller
+from cosim.dynamics import VehicleParams
 from cosim.metrics import summarize
 from cosim.scenario import Scenario, load_scenario
 from cosim.session import SumoError
@@ -84,7 +86,8 @@ def controller_context(scn: Scenario, policy_path: str | None = None) -> Control
     """What a controller is told of the scenario: the track's speed limit and the cruise speed [m/s]."""
     tr = load_track(scn.track, scn.loop_edges)
     target = scn.ego.target_speed_mps or 0.8 * tr.speed_limit
-    return ControllerContext(tr.speed_limit, target, scn.step_length_s, policy_path)
+    vehicle = VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle))
+    return ControllerContext(tr.speed_limit, target, scn.step_length_s, policy_path, track=tr, vehicle=vehicle)
 
 
 def run_episode(

@@ -28,7 +28,7 @@ FOCUS_ANGLES_DEG: tuple[float, ...] = (-2, -1, 0, 1, 2)
 SENSOR_RANGE_M = 200.0
 N_SECTORS = 36
 SECTOR_DEG = 10.0
-NEARBY_RANGE_M = 50.0  # gap within which TorcsSensors.nearby lists a vehicle [m]
+NEARBY_RANGE_M = 150.0  # gap within which TorcsSensors.nearby lists a vehicle [m] (a stopping distance at 30 m/s)
 
 
 @dataclass(frozen=True, slots=True)
@@ -52,6 +52,11 @@ class TorcsSensors:
     nearby: tuple[tuple[float, float, float], ...] = ()
     """Vehicles within ``NEARBY_RANGE_M`` (body-to-body gap): (x forward [m], y left [m], gap [m]) of each
     centre in the ego's body frame. Not a TORCS sensor: the exact-geometry APF reads it."""
+    track_s_m: float = 0.0
+    """Arc length of the ego's projection on the loop [m] (where to look up the track ahead)."""
+    nearby_velocity: tuple[tuple[float, float], ...] = ()
+    """For each row of ``nearby``, the other vehicle's velocity relative to the ego in the ego's body frame:
+    (vx forward, vy left) [m/s]."""
 
 
 def empty_opponents() -> np.ndarray:

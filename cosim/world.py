@@ -61,6 +61,16 @@ class Snapshot:
         return abs(self.sensors.track_pos) > 1.0
 
 
+def _relative_velocity(ego: dynamics.VehicleState, c: float, s: float, speed: float, yaw: float) -> tuple[float, float]:
+    """Another vehicle's velocity relative to the ego, in the ego's body frame (forward, left) [m/s].
+
+    ``c``, ``s``: cos and sin of the ego's yaw; ``speed`` [m/s] and ``yaw`` [rad] of the other vehicle.
+    """
+    wx = speed * math.cos(yaw) - (ego.vx * c - ego.vy * s)
+    wy = speed * math.sin(yaw) - (ego.vx * s + ego.vy * c)
+    return wx * c + wy * s, wy * c - wx * s
+
+
 def _sanitise(cmd: float) -> tuple[float, bool]:
     if not math.isfinite(cmd):
         return 0.0, True
@@ -193,6 +203,7 @@ class World:
         c, s = math.cos(st.yaw), math.sin(st.yaw)
         ego_box = Box(st.x, st.y, st.yaw, self.params.length, self.params.width)
         contact = check_contacts(ego_box, st.vx * c - st.vy * s, st.vx * s + st.vy * c, nb)
+        near = [i for i, g in enumerate(contact.gaps) if g < NEARBY_RANGE_M]
         sensors = TorcsSensors(
             angle=proj.heading_error,
             track_pos=track_pos,
@@ -208,10 +219,11 @@ class World:
             dist_from_start=self._progress,
             valid=not invalid,
             nearby=tuple(
-                ((nb.x[i] - st.x) * c + (nb.y[i] - st.y) * s, (nb.y[i] - st.y) * c - (nb.x[i] - st.x) * s, g)
-                for i, g in enumerate(contact.gaps)
-                if g < NEARBY_RANGE_M
+                ((nb.x[i] - st.x) * c + (nb.y[i] - st.y) * s, (nb.y[i] - st.y) * c - (nb.x[i] - st.x) * s, contact.gaps[i])
+                for i in near
             ),
+            track_s_m=proj.s,
+            nearby_velocity=tuple(_relative_velocity(st, c, s, nb.speed[i], nb.yaw[i]) for i in near),
         )
         sumo_partners = self.session.sumo_collisions() if contact.partners else []
         t = self.session.time - self._t0

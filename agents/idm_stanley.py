@@ -1,0 +1,121 @@
+"""``idm_stanley``: a classical baseline. IDM for speed and gaps, Stanley steering on a lane centre.
+
+It drives our single-track dynamics (not SUMO's driver), from the same sensors as the fusion:
+
+* **Speed**: IDM (Treiber, Hennecke, Helbing 2000, :func:`agents.safety.idm_acceleration`) with the curve
+  speed profile's allowed speed as ``v0`` (:mod:`agents.speed_profile`), against every vehicle in the ego's
+  path (``TorcsSensors.nearby`` with ``nearby_velocity``, in the track frame), bounded by the profile's
+  braking; the acceleration becomes a command through the inverse vehicle model
+  (:func:`agents.safety.accel_command`).
+* **Steering**: Stanley (Hoffmann, Tomlin, Montemerlo, Thrun 2007)::
+
+      delta = psi_e + atan(k * e_f / (k_soft + v)) + atan(L * kappa)          [rad road-wheel angle]
+
+  ``psi_e`` [rad] the heading error (TORCS ``angle``), ``e_f`` [m] the front axle's offset from the lane
+  centre, counted toward it (a car left of the centre steers right), ``k`` [1/s] the gain, ``k_soft`` [m/s]
+  the softening speed. The last term, the steady-state steer of the curve (curvature ``kappa`` at the front
+  axle), is the usual feed-forward added to Stanley on curved paths. The command is ``delta / max_steer``.
+  The lane is the one the ego starts in (SUMO's lane under the ego; on a two-lane road the axis is a lane
+  line, so the ego keeps to a lane instead).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from agents.base import Command, Controller
+from agents.registry import ControllerContext, register
+from agents.safety import accel_command, ego_state, idm_acceleration, in_path, obstacles
+from agents.speed_profile import SpeedProfile, SpeedProfileParams
+from cosim.dynamics import VehicleParams
+from cosim.geometry import Track
+from cosim.sensors import TorcsSensors
+
+
+@dataclass(frozen=True)
+class IDMStanleyParams:
+    """IDM: a_max [m/s^2], b [m/s^2], T_s [s], s0_m [m], delta [-]; Stanley: k [1/s], k_soft [m/s];
+    lat_margin_m [m] and path_horizon_s [s] for which vehicles count as in the lane; the speed profile."""
+
+    a_max: float = 1.5
+    b: float = 3.0
+    T_s: float = 1.2
+    s0_m: float = 2.5
+    delta: float = 4.0
+    k: float = 2.5
+    k_soft: float = 1.0
+    lat_margin_m: float = 0.4
+    path_horizon_s: float = 1.0
+    profile: SpeedProfileParams = SpeedProfileParams()
+
+
+def stanley_steer(psi_e: float, e_f: float, v: float, k: float, k_soft: float, kappa: float = 0.0,
+                  wheelbase: float = 0.0) -> float:
+    """Stanley road-wheel angle [rad]: ``psi_e + atan(k*e_f/(k_soft+v)) + atan(wheelbase*kappa)``.
+
+    psi_e [rad] heading error (path heading minus yaw); e_f [m] the offset of the path from the front axle,
+    + when the path is to the left; v [m/s]; kappa [1/m] path curvature (+ left).
+    """
+    return psi_e + math.atan2(k * e_f, k_soft + max(v, 0.0)) + math.atan(wheelbase * kappa)
+
+
+def pure_pursuit_steer(alpha: float, lookahead_m: float, wheelbase: float) -> float:
+    """Pure pursuit road-wheel angle [rad]: ``atan(2 * L * sin(alpha) / l_d)`` (alpha: bearing of the goal
+    point from the rear axle's heading [rad], l_d the look-ahead distance [m])."""
+    return math.atan2(2.0 * wheelbase * math.sin(alpha), lookahead_m)
+
+
+class IDMStanleyController:
+    """IDM + Stanley (see the module docstring). Components: ``a_idm_mps2``, ``a_curve_mps2``,
+    ``v_allowed_mps``, ``lead_gap_m``, ``lane_offset_m``, ``stanley_rad`` and the commands."""
+
+    drives_in_sumo = False
+    needs_range_finders = False
+
+    def __init__(self, track: Track, vehicle: VehicleParams, params: IDMStanleyParams = IDMStanleyParams(),
+                 cruise_mps: float = math.inf) -> None:
+        self.name = "idm_stanley"
+        self.track, self.vehicle, self.params = track, vehicle, params
+        self.profile = SpeedProfile(track, vehicle.mu, cruise_mps, params.profile)
+        self._lane_e: float | None = None
+        self._half_widths = 0.5 * (vehicle.width + 1.8)
+
+    def reset(self, seed: int | None = None) -> None:
+        self._lane_e = None
+
+    def act(self, sensors: TorcsSensors) -> Command:
+        p, tr, veh = self.params, self.track, self.vehicle
+        ego = ego_state(sensors, tr)
+        if self._lane_e is None:
+            self._lane_e = tr.lane_offset(tr.lane_at(ego.e))
+        v = max(ego.v_s, 0.0)
+        v0 = self.profile.allowed_speed(ego.s, self._lane_e)
+        a = idm_acceleration(v, v0, None, 0.0, a_max=p.a_max, b=p.b, s0=p.s0_m, T=p.T_s, delta=p.delta)
+        gap_min = math.inf
+        for ob in obstacles(sensors, tr, ego):
+            if ob.ds > 0.0 and in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s):
+                a = min(a, idm_acceleration(v, v0, max(ob.gap, 0.0), v - ob.v_s, a_max=p.a_max, b=p.b,
+                                            s0=p.s0_m, T=p.T_s, delta=p.delta))
+                gap_min = min(gap_min, ob.gap)
+        a_curve, _ = self.profile.accel_limit(ego.s, self._lane_e, v)
+        a_cmd = min(a, a_curve)
+        accel = accel_command(a_cmd, v, veh, int(sensors.gear))
+        s_front = ego.s + veh.lf * math.cos(ego.psi)
+        e_front = ego.e + veh.lf * math.sin(ego.psi)
+        delta = stanley_steer(float(sensors.angle), self._lane_e - e_front, v, p.k, p.k_soft,
+                              tr.curvature_at(s_front), veh.wheelbase)
+        steer = max(-1.0, min(1.0, delta / veh.max_steer))
+        return Command(steer, accel, {
+            "a_idm_mps2": a, "a_curve_mps2": a_curve, "v_allowed_mps": v0, "lead_gap_m": min(gap_min, 1e3),
+            "lane_offset_m": self._lane_e, "stanley_rad": delta,
+            "invalid_input": 0.0 if math.isfinite(delta + accel) else 1.0,
+        })
+
+
+@register("idm_stanley", "classical baseline: IDM (gaps, curve speed profile as v0) + Stanley steering on the lane")
+def _idm_stanley(ctx: ControllerContext) -> Controller:
+    if ctx.track is None:
+        raise ValueError("idm_stanley needs the track (ControllerContext.track)")
+    vehicle = ctx.vehicle or VehicleParams()
+    return IDMStanleyController(ctx.track, vehicle, cruise_mps=ctx.track.max_speed_limit)

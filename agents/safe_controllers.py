@@ -1,0 +1,417 @@
+"""Controllers beyond the paper: the fused controller with a safety layer, and the speed-profile variants.
+
+* ``fusion_safe``: the paper's three terms (DDPG, APF, path tracking) with weights that adapt to the danger
+  ahead, then a safety layer: the fused acceleration is bounded by a longitudinal envelope (IDM toward the
+  curve speed profile, an RSS barrier on the gap to every vehicle in the ego's path), and the fused steering
+  by the lane check (stay on the road, do not steer into a vehicle beside). Every term and every
+  intervention is in the command's components (see :class:`SafeFusionController`).
+* ``fusion_profile``: the paper's fusion whose acceleration is bounded by the curve speed profile only.
+* ``tracking_profile``: the paper's path tracking with the speed profile as its target and bound.
+* presets: ``agents/presets/*.toml`` (and the files or folders in ``$COSIM_PRESETS``, separated by the path
+  separator) each register a controller named after the file, e.g. ``fusion_safe_tuned``.
+
+The paper's ``fusion`` and ``tracking`` are untouched (agents/controllers.py).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tomllib
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+from agents.apf import PAPER_APF, apf_paper
+from agents.base import Command, Controller
+from agents.controllers import MPS_TO_KMH, load_policy
+from agents.ddpg import DDPGController
+from agents.fusion import FusionWeights, fuse
+from agents.registry import ControllerContext, register
+from agents.safety import (
+    EgoState,
+    Obstacle,
+    accel_command,
+    adaptive_weights,
+    cbf_accel_bound,
+    danger_level,
+    ego_state,
+    idm_acceleration,
+    in_path,
+    obstacles,
+    rss_safe_distance,
+    steer_for_offset,
+    time_to_collision,
+)
+from agents.speed_profile import SpeedProfile, SpeedProfileParams
+from agents.tracking import PAPER_TRACKING, PathTrackingController
+from cosim.dynamics import VehicleParams
+from cosim.geometry import Track
+from cosim.sensors import TorcsSensors
+
+PRESET_DIR = Path(__file__).resolve().parent / "presets"
+OTHER_WIDTH_M = 1.8  # body width assumed for the other vehicles [m] (SUMO's vehicles here)
+OTHER_LENGTH_M = 4.5
+
+
+@dataclass(frozen=True)
+class SafetyParams:
+    """Parameters of ``fusion_safe`` (units in the names; the sources of each law in :mod:`agents.safety`).
+
+    Fusion: ``alpha``, ``beta``, ``lam`` (the paper's 0.4 / 0.3 / 0.3), ``beta_max`` the APF weight at
+    danger 1. Danger: ``ttc_warn_s`` / ``ttc_crit_s`` and a gap ramp from the RSS distance down to ``idm_s0_m``.
+    IDM: ``idm_a_max``, ``idm_b``, ``idm_T_s``, ``idm_s0_m``. RSS and its barrier: ``rss_rho_s``,
+    ``rss_a_acc``, ``rss_a_bmin``, ``rss_a_bmax``, ``cbf_gamma`` [1/s]. Lane check: ``lat_margin_m`` beside
+    other vehicles, ``road_margin_m`` inside the road edges (for the ego's body), ``lat_horizon_s``,
+    ``long_margin_m`` (longitudinal overlap that counts as beside), ``path_horizon_s`` (how far ahead a
+    vehicle drifting into the ego's band counts as in its path). ``cruise_factor``: cruise speed as a share
+    of the lane speed limit. ``profile``: the curve speed profile.
+    """
+
+    alpha: float = 0.4
+    beta: float = 0.3
+    lam: float = 0.3
+    beta_max: float = 0.6
+    ttc_warn_s: float = 4.0
+    ttc_crit_s: float = 1.5
+    idm_a_max: float = 1.5
+    idm_b: float = 3.0
+    idm_T_s: float = 1.2
+    idm_s0_m: float = 2.5
+    rss_rho_s: float = 0.3
+    rss_a_acc: float = 1.0
+    rss_a_bmin: float = 6.0
+    rss_a_bmax: float = 8.0
+    cbf_gamma: float = 1.0
+    lat_margin_m: float = 0.4
+    road_margin_m: float = 0.2
+    lat_horizon_s: float = 0.8
+    long_margin_m: float = 2.0
+    path_horizon_s: float = 1.0
+    cruise_factor: float = 1.0
+    profile: SpeedProfileParams = field(default_factory=SpeedProfileParams)
+
+    def __post_init__(self) -> None:
+        FusionWeights(self.alpha, self.beta, self.lam)  # validates the weights
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name == "profile":
+                continue
+            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"SafetyParams.{f.name} must be a finite number >= 0, got {value!r}")
+        for name in ("rss_a_bmin", "rss_a_bmax", "idm_a_max", "idm_b", "lat_horizon_s", "cruise_factor"):
+            if getattr(self, name) <= 0.0:
+                raise ValueError(f"SafetyParams.{name} must be > 0, got {getattr(self, name)!r}")
+        if self.ttc_crit_s >= self.ttc_warn_s:
+            raise ValueError("SafetyParams.ttc_crit_s must be < ttc_warn_s")
+        if not self.beta <= self.beta_max <= 1.0:
+            raise ValueError("SafetyParams.beta_max must be in [beta, 1]")
+
+
+DEFAULT_SAFETY = SafetyParams()
+
+
+# ------------------------------------------------------------------------------------------ presets
+class PresetError(ValueError):
+    """A preset file is wrong; the message names the file and the field."""
+
+
+def params_from_dict(data: dict[str, Any], source: str) -> SafetyParams:
+    """SafetyParams from a preset's ``[params]`` table (``[params.profile]`` for the speed profile)."""
+    known = {f.name for f in fields(SafetyParams)}
+    flat = dict(data)
+    prof = flat.pop("profile", {})
+    for k in flat:
+        if k not in known:
+            raise PresetError(f"{source}: params.{k}: unknown parameter (known: {', '.join(sorted(known))})")
+    pknown = {f.name for f in fields(SpeedProfileParams)}
+    for k in prof:
+        if k not in pknown:
+            raise PresetError(f"{source}: params.profile.{k}: unknown parameter")
+    try:
+        return SafetyParams(**{k: float(v) for k, v in flat.items()},
+                            profile=SpeedProfileParams(**{k: float(v) for k, v in prof.items()}))
+    except (TypeError, ValueError) as exc:
+        raise PresetError(f"{source}: params: {exc}") from None
+
+
+def params_to_toml(name: str, params: SafetyParams, description: str, extra: dict[str, Any] | None = None) -> str:
+    """A preset file's text: ``name``, ``controller``, ``description``, ``[params]``, ``[params.profile]``."""
+    lines = [f"name = {name!r}".replace("'", '"'), 'controller = "fusion_safe"',
+             f"description = {description!r}".replace("'", '"')]
+    for k, v in (extra or {}).items():
+        lines.append(f"{k} = {v!r}".replace("'", '"'))
+    lines += ["", "[params]"]
+    for f in fields(SafetyParams):
+        if f.name != "profile":
+            lines.append(f"{f.name} = {float(getattr(params, f.name))!r}")
+    lines += ["", "[params.profile]"]
+    for f in fields(SpeedProfileParams):
+        lines.append(f"{f.name} = {float(getattr(params.profile, f.name))!r}")
+    return "\n".join(lines) + "\n"
+
+
+def load_preset(path: Path) -> tuple[str, str, SafetyParams]:
+    """(name, description, params) of a preset file."""
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+        raise PresetError(f"{path}: cannot read the preset: {exc}") from None
+    if data.get("controller", "fusion_safe") != "fusion_safe":
+        raise PresetError(f"{path}: controller: only fusion_safe presets exist, got {data.get('controller')!r}")
+    name = str(data.get("name", path.stem))
+    return name, str(data.get("description", "")), params_from_dict(dict(data.get("params", {})), str(path))
+
+
+def preset_files() -> list[Path]:
+    """The bundled presets, then those named by ``$COSIM_PRESETS`` (files or folders)."""
+    out = sorted(PRESET_DIR.glob("*.toml"))
+    for item in filter(None, os.environ.get("COSIM_PRESETS", "").split(os.pathsep)):
+        p = Path(item)
+        out += sorted(p.glob("*.toml")) if p.is_dir() else [p]
+    return out
+
+
+def register_presets() -> list[str]:
+    """Register one ``fusion_safe`` controller per preset file; returns their names (idempotent)."""
+    names = []
+    for path in preset_files():
+        name, desc, params = load_preset(path)
+
+        def factory(ctx: ControllerContext, _n: str = name, _p: SafetyParams = params) -> Controller:
+            return make_safe_fusion(ctx, _p, _n)
+
+        register(name, desc or f"fusion_safe with the preset {path.name}")(factory)
+        names.append(name)
+    return names
+
+
+# ------------------------------------------------------------------------------------------ controllers
+class ProfileTracking(PathTrackingController):
+    """The paper's path tracking whose cruise target is the speed profile's allowed speed at the ego (the
+    paper's slow-down with steering is replaced by the profile), its throttle bounded by the profile."""
+
+    name = "tracking_profile"
+    needs_range_finders = False
+
+    def __init__(self, profile: SpeedProfile, vehicle: VehicleParams, bound: bool = True) -> None:
+        super().__init__(replace(PAPER_TRACKING, steer_slowdown_kmh=0.0))
+        self.profile, self.vehicle, self.bound = profile, vehicle, bound
+
+    def act(self, sensors: TorcsSensors) -> Command:
+        e = float(sensors.track_pos) * 0.5 * self.profile.track.width
+        v = float(sensors.speed_x) / MPS_TO_KMH
+        s = float(sensors.track_s_m)
+        v_allowed = self.profile.allowed_speed(s, e)
+        self.params = replace(self.params, target_speed_kmh=v_allowed * MPS_TO_KMH)
+        cmd = super().act(sensors)
+        a_curve, _ = self.profile.accel_limit(s, e, v)
+        cap = accel_command(a_curve, v, self.vehicle, int(sensors.gear))
+        comps = dict(cmd.components)
+        comps.update(v_allowed_mps=v_allowed, a_curve_mps2=a_curve, accel_cap=cap)
+        accel = min(cmd.accel, cap) if self.bound else cmd.accel
+        return Command(cmd.steer, accel, comps)
+
+
+def _profile_for(ctx: ControllerContext, params: SpeedProfileParams, cruise_factor: float) -> tuple[SpeedProfile, VehicleParams]:
+    if ctx.track is None:
+        raise ValueError("this controller needs the track (ControllerContext.track)")
+    vehicle = ctx.vehicle or VehicleParams()
+    cruise = cruise_factor * ctx.track.max_speed_limit
+    return SpeedProfile(ctx.track, vehicle.mu, cruise, params), vehicle
+
+
+@dataclass
+class _Lead:
+    gap: float = math.inf
+    closing: float = 0.0
+    v_lead: float = 0.0
+    a_idm: float = math.inf
+    a_cbf: float = math.inf
+    d_rss: float = 0.0
+    n: int = 0
+
+
+class SafeFusionController:
+    """``fusion_safe``: the paper's fusion with adaptive weights and a safety layer (module docstring).
+
+    Per step: (1) the scene in the track frame (ego, every nearby vehicle); (2) the vehicles in the ego's
+    path and, for each, IDM's acceleration toward the profile speed and the RSS barrier's bound; (3) the
+    danger (TTC, gap) and the adapted weights; (4) the paper's three terms fused with them; (5) the
+    acceleration clipped to the envelope ``min(a_idm, a_cbf, a_curve)`` and the steering to the lane
+    check's box. Components: every term of :func:`agents.fusion.fuse` plus ``danger``, ``lead_gap_m``,
+    ``lead_closing_mps``, ``lead_ttc_s``, ``rss_d_min_m``, ``a_idm_mps2``, ``a_cbf_mps2``, ``a_curve_mps2``,
+    ``a_cap_mps2``, ``accel_cap``, ``accel_fused``, ``accel_override`` (fused minus applied, >= 0),
+    ``steer_lo``, ``steer_hi``, ``steer_fused``, ``steer_override`` (applied minus fused), ``safety_long``
+    and ``safety_lat`` (1.0 when the layer overrode that channel), ``v_allowed_mps``.
+    """
+
+    drives_in_sumo = False
+    needs_range_finders = True
+
+    def __init__(self, name: str, policy: DDPGController, track: Track, vehicle: VehicleParams,
+                 params: SafetyParams = DEFAULT_SAFETY) -> None:
+        self.name, self.policy, self.track, self.vehicle, self.params = name, policy, track, vehicle, params
+        self.profile = SpeedProfile(track, vehicle.mu, params.cruise_factor * track.max_speed_limit, params.profile)
+        self.tracking = ProfileTracking(self.profile, vehicle, bound=False)
+        self._half_widths = 0.5 * (vehicle.width + OTHER_WIDTH_M)
+        self._half_lengths = 0.5 * (vehicle.length + OTHER_LENGTH_M)
+
+    def reset(self, seed: int | None = None) -> None:
+        self.tracking.reset(seed)
+        self.policy.reset(seed)
+
+    # -- (2) the longitudinal envelope
+    def _leads(self, ego: EgoState, obs: list[Obstacle], v0: float) -> _Lead:
+        p = self.params
+        out = _Lead()
+        for ob in obs:
+            if ob.ds <= 0.0 or not in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s):
+                continue
+            v = max(ego.v_s, 0.0)
+            closing = v - ob.v_s
+            gap = max(ob.gap, 0.0)
+            a_idm = idm_acceleration(v, v0, gap, closing, a_max=p.idm_a_max, b=p.idm_b, s0=p.idm_s0_m, T=p.idm_T_s)
+            a_cbf = cbf_accel_bound(gap - p.idm_s0_m, v, max(ob.v_s, 0.0), p.cbf_gamma, rho=p.rss_rho_s,
+                                    a_acc=p.rss_a_acc, a_bmin=p.rss_a_bmin, a_bmax=p.rss_a_bmax)
+            out.n += 1
+            out.a_idm = min(out.a_idm, a_idm)
+            out.a_cbf = min(out.a_cbf, a_cbf)
+            if gap < out.gap:
+                out.gap, out.closing, out.v_lead = gap, closing, ob.v_s
+                out.d_rss = rss_safe_distance(v, max(ob.v_s, 0.0), p.rss_rho_s, p.rss_a_acc, p.rss_a_bmin,
+                                              p.rss_a_bmax)
+        return out
+
+    # -- (5) the lane check
+    def _steer_box(self, ego: EgoState, obs: list[Obstacle]) -> tuple[float, float]:
+        p, veh, tr = self.params, self.vehicle, self.track
+        t = p.lat_horizon_s
+        edge = 0.5 * tr.width - 0.5 * veh.width - p.road_margin_m
+
+        def steer_to(e_target: float) -> float:
+            return steer_for_offset(e_target, ego.e, ego.psi, ego.speed, ego.kappa, t, veh.wheelbase, veh.max_steer)
+
+        lo_road, hi_road = steer_to(-edge), steer_to(edge)
+        lo, hi = lo_road, hi_road
+        for ob in obs:
+            rel = ob.v_s - ego.v_s
+            near = min(abs(ob.ds), abs(ob.ds + rel * t)) if (ob.ds > 0) == (ob.ds + rel * t > 0) else 0.0
+            side = ob.e - ego.e
+            if near > self._half_lengths + p.long_margin_m or abs(side) < self._half_widths:
+                continue  # not beside the ego within the horizon, or in its lane (the envelope's business)
+            clear = self._half_widths + p.lat_margin_m
+            if side > 0.0:
+                hi = min(hi, steer_to(ob.e + ob.v_e * t - clear))
+            else:
+                lo = max(lo, steer_to(ob.e + ob.v_e * t + clear))
+        if lo > hi:  # boxed in beside: keep to the road only
+            lo, hi = lo_road, hi_road
+        if lo > hi:  # the road itself cannot be held: steer as far back as possible
+            mid = 0.5 * (lo + hi)
+            lo = hi = mid
+        return max(-1.0, min(1.0, lo)), max(-1.0, min(1.0, hi))
+
+    def act(self, sensors: TorcsSensors) -> Command:
+        p = self.params
+        tr = self.track
+        ego = ego_state(sensors, tr)
+        obs = obstacles(sensors, tr, ego)
+        v = max(ego.v_s, 0.0)
+        v_allowed = self.profile.allowed_speed(ego.s, ego.e)
+        a_curve, _ = self.profile.accel_limit(ego.s, ego.e, v)
+        lead = self._leads(ego, obs, v_allowed)
+        a_free = idm_acceleration(v, v_allowed, None, 0.0, a_max=p.idm_a_max, b=p.idm_b, s0=p.idm_s0_m, T=p.idm_T_s)
+        a_idm = min(a_free, lead.a_idm)
+        # (3) danger and weights
+        ttc = time_to_collision(lead.gap, lead.closing)
+        danger = danger_level(ttc, lead.gap, max(lead.d_rss, p.idm_s0_m + 1.0), ttc_warn=p.ttc_warn_s,
+                              ttc_crit=p.ttc_crit_s, gap_crit=p.idm_s0_m) if lead.n else 0.0
+        alpha, beta, lam = adaptive_weights(p.alpha, p.beta, p.lam, danger, p.beta_max)
+        # (4) the paper's three terms
+        lc = self.policy.act(sensors).components
+        f = apf_paper(sensors.opponents, PAPER_APF)
+        pc = self.tracking.act(sensors).components
+        cmd = fuse(lc["delta_l"], lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"],
+                   FusionWeights(alpha, beta, lam))
+        # (5) the safety layer
+        a_cap = min(a_idm, lead.a_cbf, a_curve)
+        accel_cap = accel_command(a_cap, v, self.vehicle, int(sensors.gear))
+        accel = min(cmd.accel, accel_cap)
+        lo, hi = self._steer_box(ego, obs)
+        steer = min(hi, max(lo, cmd.steer))
+        self.tracking.observe_applied(steer, accel)
+        comps = dict(cmd.components)
+        comps.update(
+            danger=danger, lead_gap_m=min(lead.gap, 1e3), lead_closing_mps=lead.closing,
+            lead_ttc_s=min(ttc, 1e3), rss_d_min_m=lead.d_rss, a_idm_mps2=a_idm, a_cbf_mps2=min(lead.a_cbf, 1e3),
+            a_curve_mps2=a_curve, a_cap_mps2=min(a_cap, 1e3), accel_cap=accel_cap, accel_fused=cmd.accel,
+            accel_override=cmd.accel - accel, steer_lo=lo, steer_hi=hi, steer_fused=cmd.steer,
+            steer_override=steer - cmd.steer, safety_long=1.0 if accel < cmd.accel else 0.0,
+            safety_lat=1.0 if steer != cmd.steer else 0.0, v_allowed_mps=v_allowed,
+            target_speed_kmh=pc["target_speed_kmh"],
+            invalid_input=max(comps.get("invalid_input", 0.0), lc.get("invalid_obs", 0.0), float(f.invalid)),
+            apf_vehicles=float(f.n_vehicles),
+        )
+        return Command(steer, accel, comps)
+
+
+class ProfileFusionController:
+    """``fusion_profile``: the paper's fusion (fixed weights, paper APF) with the profile as the tracking
+    target, its acceleration bounded by the curve speed profile only (no traffic safety layer)."""
+
+    drives_in_sumo = False
+    needs_range_finders = True
+
+    def __init__(self, name: str, policy: DDPGController, profile: SpeedProfile, vehicle: VehicleParams) -> None:
+        self.name, self.policy, self.profile, self.vehicle = name, policy, profile, vehicle
+        self.tracking = ProfileTracking(profile, vehicle, bound=False)
+
+    def reset(self, seed: int | None = None) -> None:
+        self.tracking.reset(seed)
+        self.policy.reset(seed)
+
+    def act(self, sensors: TorcsSensors) -> Command:
+        lc = self.policy.act(sensors).components
+        f = apf_paper(sensors.opponents, PAPER_APF)
+        pc = self.tracking.act(sensors).components
+        cmd = fuse(lc["delta_l"], lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"])
+        v = float(sensors.speed_x) / MPS_TO_KMH
+        e = float(sensors.track_pos) * 0.5 * self.profile.track.width
+        a_curve, _ = self.profile.accel_limit(float(sensors.track_s_m), e, v)
+        cap = accel_command(a_curve, v, self.vehicle, int(sensors.gear))
+        accel = min(cmd.accel, cap)
+        self.tracking.observe_applied(cmd.steer, accel)
+        comps = dict(cmd.components)
+        comps.update(a_curve_mps2=a_curve, accel_cap=cap, accel_fused=cmd.accel, accel_override=cmd.accel - accel,
+                     safety_long=1.0 if accel < cmd.accel else 0.0, v_allowed_mps=pc["v_allowed_mps"])
+        return Command(cmd.steer, accel, comps)
+
+
+def make_safe_fusion(ctx: ControllerContext, params: SafetyParams = DEFAULT_SAFETY,
+                     name: str = "fusion_safe") -> Controller:
+    if ctx.track is None:
+        raise ValueError(f"{name} needs the track (ControllerContext.track)")
+    return SafeFusionController(name, load_policy(ctx.policy_path), ctx.track, ctx.vehicle or VehicleParams(),
+                                params)
+
+
+@register("fusion_safe", "the paper's fusion + adaptive weights + safety layer (IDM/RSS envelope, lane check, "
+          "curve speed profile)")
+def _fusion_safe(ctx: ControllerContext) -> Controller:
+    return make_safe_fusion(ctx)
+
+
+@register("fusion_profile", "the paper's fusion with its acceleration bounded by the curve speed profile")
+def _fusion_profile(ctx: ControllerContext) -> Controller:
+    profile, vehicle = _profile_for(ctx, DEFAULT_SAFETY.profile, DEFAULT_SAFETY.cruise_factor)
+    return ProfileFusionController("fusion_profile", load_policy(ctx.policy_path), profile, vehicle)
+
+
+@register("tracking_profile", "the paper's path tracking with the curve speed profile as target and bound")
+def _tracking_profile(ctx: ControllerContext) -> Controller:
+    profile, vehicle = _profile_for(ctx, DEFAULT_SAFETY.profile, DEFAULT_SAFETY.cruise_factor)
+    return ProfileTracking(profile, vehicle)
+
+
+register_presets()
