@@ -26,7 +26,15 @@ from dataclasses import dataclass
 
 from agents.base import Command, Controller
 from agents.registry import ControllerContext, register
-from agents.safety import accel_command, ego_state, idm_acceleration, in_path, obstacles
+from agents.safety import (
+    LaneChoiceParams,
+    LaneChooser,
+    accel_command,
+    ego_state,
+    idm_acceleration,
+    in_path,
+    obstacles,
+)
 from agents.speed_profile import SpeedProfile, SpeedProfileParams
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
@@ -74,41 +82,57 @@ class IDMStanleyController:
     needs_range_finders = False
 
     def __init__(self, track: Track, vehicle: VehicleParams, params: IDMStanleyParams = IDMStanleyParams(),
-                 cruise_mps: float = math.inf) -> None:
+                 cruise_mps: float = math.inf, step_s: float = 0.1) -> None:
         self.name = "idm_stanley"
         self.track, self.vehicle, self.params = track, vehicle, params
         self.profile = SpeedProfile(track, vehicle.mu, cruise_mps, params.profile)
         self._lane_e: float | None = None
         self._half_widths = 0.5 * (vehicle.width + 1.8)
+        self._half_lengths = 0.5 * (vehicle.length + 4.5)
+        self._step_s = step_s
+        self.lanes: LaneChooser | None = None
 
     def reset(self, seed: int | None = None) -> None:
         self._lane_e = None
+        self.lanes = None
+
+    def _idm(self, v: float, v0: float, gap: float | None, closing: float) -> float:
+        p = self.params
+        return idm_acceleration(v, v0, gap, closing, a_max=p.a_max, b=p.b, s0=p.s0_m, T=p.T_s, delta=p.delta)
 
     def act(self, sensors: TorcsSensors) -> Command:
         p, tr, veh = self.params, self.track, self.vehicle
         ego = ego_state(sensors, tr)
-        if self._lane_e is None:
-            self._lane_e = tr.lane_offset(tr.lane_at(ego.e))
+        if self.lanes is None:
+            home = tr.lane_offset(tr.lane_at(ego.e))
+            self.lanes = LaneChooser(home, [tr.lane_offset(i) for i in range(tr.lanes)], self._half_widths,
+                                     self._half_lengths, p.lat_margin_m, LaneChoiceParams(home_gain_mps2=0.0),
+                                     self._step_s)
         v = max(ego.v_s, 0.0)
-        v0 = self.profile.allowed_speed(ego.s, self._lane_e)
-        a = idm_acceleration(v, v0, None, 0.0, a_max=p.a_max, b=p.b, s0=p.s0_m, T=p.T_s, delta=p.delta)
+        point = self.profile.at(ego.s, ego.e, v)
+        v0 = point.v_allowed
+        a = self._idm(v, v0, None, 0.0)
         gap_min = math.inf
-        for ob in obstacles(sensors, tr, ego):
+        obs = obstacles(sensors, tr, ego)
+        lane_e = self.lanes.update(
+            ego, obs, lambda gap, closing: self._idm(v, v0, gap, closing),
+            lambda ob, gap: self._idm(max(ob.v_s, 0.0), max(ob.v_s, 1.0), gap, ob.v_s - v))
+        self._lane_e = lane_e
+        for ob in obs:
             if ob.ds > 0.0 and in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s):
-                a = min(a, idm_acceleration(v, v0, max(ob.gap, 0.0), v - ob.v_s, a_max=p.a_max, b=p.b,
-                                            s0=p.s0_m, T=p.T_s, delta=p.delta))
+                a = min(a, self._idm(v, v0, max(ob.gap, 0.0), v - ob.v_s))
                 gap_min = min(gap_min, ob.gap)
-        a_curve, _ = self.profile.accel_limit(ego.s, self._lane_e, v)
+        a_curve = point.a_limit
         a_cmd = min(a, a_curve)
         accel = accel_command(a_cmd, v, veh, int(sensors.gear))
         s_front = ego.s + veh.lf * math.cos(ego.psi)
         e_front = ego.e + veh.lf * math.sin(ego.psi)
-        delta = stanley_steer(float(sensors.angle), self._lane_e - e_front, v, p.k, p.k_soft,
+        delta = stanley_steer(float(sensors.angle), lane_e - e_front, v, p.k, p.k_soft,
                               tr.curvature_at(s_front), veh.wheelbase)
         steer = max(-1.0, min(1.0, delta / veh.max_steer))
         return Command(steer, accel, {
             "a_idm_mps2": a, "a_curve_mps2": a_curve, "v_allowed_mps": v0, "lead_gap_m": min(gap_min, 1e3),
-            "lane_offset_m": self._lane_e, "stanley_rad": delta,
+            "lane_offset_m": lane_e, "stanley_rad": delta,
             "invalid_input": 0.0 if math.isfinite(delta + accel) else 1.0,
         })
 
@@ -118,4 +142,4 @@ def _idm_stanley(ctx: ControllerContext) -> Controller:
     if ctx.track is None:
         raise ValueError("idm_stanley needs the track (ControllerContext.track)")
     vehicle = ctx.vehicle or VehicleParams()
-    return IDMStanleyController(ctx.track, vehicle, cruise_mps=ctx.track.max_speed_limit)
+    return IDMStanleyController(ctx.track, vehicle, cruise_mps=ctx.track.max_speed_limit, step_s=ctx.step_length_s)

@@ -30,6 +30,8 @@ from agents.fusion import FusionWeights, fuse
 from agents.registry import ControllerContext, register
 from agents.safety import (
     EgoState,
+    LaneChoiceParams,
+    LaneChooser,
     Obstacle,
     accel_command,
     adaptive_weights,
@@ -43,7 +45,7 @@ from agents.safety import (
     steer_for_offset,
     time_to_collision,
 )
-from agents.speed_profile import SpeedProfile, SpeedProfileParams
+from agents.speed_profile import ProfilePoint, SpeedProfile, SpeedProfileParams
 from agents.tracking import PAPER_TRACKING, PathTrackingController
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
@@ -65,7 +67,9 @@ class SafetyParams:
     other vehicles, ``road_margin_m`` inside the road edges (for the ego's body), ``lat_horizon_s``,
     ``long_margin_m`` (longitudinal overlap that counts as beside), ``path_horizon_s`` (how far ahead a
     vehicle drifting into the ego's band counts as in its path). ``cruise_factor``: cruise speed as a share
-    of the lane speed limit. ``profile``: the curve speed profile.
+    of the lane speed limit. Lane choice (MOBIL-style, :class:`agents.safety.LaneChooser`): ``lane_gain_mps2``
+    the acceleration gain that makes it leave the axis for a lane, ``lane_b_safe_mps2`` the braking it may
+    impose on a new follower, ``lane_hold_s`` the time between changes. ``profile``: the curve speed profile.
     """
 
     alpha: float = 0.4
@@ -89,6 +93,9 @@ class SafetyParams:
     long_margin_m: float = 2.0
     path_horizon_s: float = 1.0
     cruise_factor: float = 1.0
+    lane_gain_mps2: float = 0.3
+    lane_b_safe_mps2: float = 2.0
+    lane_hold_s: float = 3.0
     profile: SpeedProfileParams = field(default_factory=SpeedProfileParams)
 
     def __post_init__(self) -> None:
@@ -198,17 +205,17 @@ class ProfileTracking(PathTrackingController):
         super().__init__(replace(PAPER_TRACKING, steer_slowdown_kmh=0.0))
         self.profile, self.vehicle, self.bound = profile, vehicle, bound
 
-    def act(self, sensors: TorcsSensors) -> Command:
-        e = float(sensors.track_pos) * 0.5 * self.profile.track.width
-        v = float(sensors.speed_x) / MPS_TO_KMH
-        s = float(sensors.track_s_m)
-        v_allowed = self.profile.allowed_speed(s, e)
-        self.params = replace(self.params, target_speed_kmh=v_allowed * MPS_TO_KMH)
+    def act(self, sensors: TorcsSensors, point: ProfilePoint | None = None) -> Command:
+        """``point``: the profile at the ego when the caller computed it already (else computed here)."""
+        if point is None:
+            e = float(sensors.track_pos) * 0.5 * self.profile.track.width
+            point = self.profile.at(float(sensors.track_s_m), e, max(float(sensors.speed_x) / MPS_TO_KMH, 0.0))
+        self.params = replace(self.params, target_speed_kmh=point.v_allowed * MPS_TO_KMH)
         cmd = super().act(sensors)
-        a_curve, _ = self.profile.accel_limit(s, e, v)
-        cap = accel_command(a_curve, v, self.vehicle, int(sensors.gear))
+        v = float(sensors.speed_x) / MPS_TO_KMH
+        cap = accel_command(point.a_limit, v, self.vehicle, int(sensors.gear))
         comps = dict(cmd.components)
-        comps.update(v_allowed_mps=v_allowed, a_curve_mps2=a_curve, accel_cap=cap)
+        comps.update(v_allowed_mps=point.v_allowed, a_curve_mps2=point.a_limit, accel_cap=cap)
         accel = min(cmd.accel, cap) if self.bound else cmd.accel
         return Command(cmd.steer, accel, comps)
 
@@ -250,16 +257,25 @@ class SafeFusionController:
     needs_range_finders = True
 
     def __init__(self, name: str, policy: DDPGController, track: Track, vehicle: VehicleParams,
-                 params: SafetyParams = DEFAULT_SAFETY) -> None:
+                 params: SafetyParams = DEFAULT_SAFETY, step_s: float = 0.1) -> None:
         self.name, self.policy, self.track, self.vehicle, self.params = name, policy, track, vehicle, params
         self.profile = SpeedProfile(track, vehicle.mu, params.cruise_factor * track.max_speed_limit, params.profile)
         self.tracking = ProfileTracking(self.profile, vehicle, bound=False)
         self._half_widths = 0.5 * (vehicle.width + OTHER_WIDTH_M)
         self._half_lengths = 0.5 * (vehicle.length + OTHER_LENGTH_M)
+        lanes = LaneChoiceParams(gain_mps2=params.lane_gain_mps2, b_safe_mps2=params.lane_b_safe_mps2,
+                                 hold_s=params.lane_hold_s)
+        self.lanes = LaneChooser(0.0, [track.lane_offset(i) for i in range(track.lanes)], self._half_widths,
+                                 self._half_lengths, params.lat_margin_m, lanes, step_s)
 
     def reset(self, seed: int | None = None) -> None:
         self.tracking.reset(seed)
         self.policy.reset(seed)
+        self.lanes.reset()
+
+    def _idm(self, v: float, v0: float, gap: float | None, closing: float) -> float:
+        p = self.params
+        return idm_acceleration(v, v0, gap, closing, a_max=p.idm_a_max, b=p.idm_b, s0=p.idm_s0_m, T=p.idm_T_s)
 
     # -- (2) the longitudinal envelope
     def _leads(self, ego: EgoState, obs: list[Obstacle], v0: float) -> _Lead:
@@ -318,11 +334,13 @@ class SafeFusionController:
         ego = ego_state(sensors, tr)
         obs = obstacles(sensors, tr, ego)
         v = max(ego.v_s, 0.0)
-        v_allowed = self.profile.allowed_speed(ego.s, ego.e)
-        a_curve, _ = self.profile.accel_limit(ego.s, ego.e, v)
+        point = self.profile.at(ego.s, ego.e, v)
+        v_allowed, a_curve = point.v_allowed, point.a_limit
         lead = self._leads(ego, obs, v_allowed)
-        a_free = idm_acceleration(v, v_allowed, None, 0.0, a_max=p.idm_a_max, b=p.idm_b, s0=p.idm_s0_m, T=p.idm_T_s)
-        a_idm = min(a_free, lead.a_idm)
+        a_idm = min(self._idm(v, v_allowed, None, 0.0), lead.a_idm)
+        e_ref = self.lanes.update(
+            ego, obs, lambda gap, closing: self._idm(v, v_allowed, gap, closing),
+            lambda ob, gap: self._idm(max(ob.v_s, 0.0), max(ob.v_s, 1.0), gap, ob.v_s - v))
         # (3) danger and weights
         ttc = time_to_collision(lead.gap, lead.closing)
         danger = danger_level(ttc, lead.gap, max(lead.d_rss, p.idm_s0_m + 1.0), ttc_warn=p.ttc_warn_s,
@@ -331,7 +349,8 @@ class SafeFusionController:
         # (4) the paper's three terms
         lc = self.policy.act(sensors).components
         f = apf_paper(sensors.opponents, PAPER_APF)
-        pc = self.tracking.act(sensors).components
+        rel = sensors if e_ref == 0.0 else replace(sensors, track_pos=(ego.e - e_ref) / (0.5 * tr.width))
+        pc = self.tracking.act(rel, point).components
         cmd = fuse(lc["delta_l"], lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"],
                    FusionWeights(alpha, beta, lam))
         # (5) the safety layer
@@ -340,7 +359,8 @@ class SafeFusionController:
         accel = min(cmd.accel, accel_cap)
         lo, hi = self._steer_box(ego, obs)
         steer = min(hi, max(lo, cmd.steer))
-        self.tracking.observe_applied(steer, accel)
+        # tau_p integrates its own previous value (as in apf_tracking): fed the capped command, the speed
+        # rule would follow the cap down and never ask for speed again
         comps = dict(cmd.components)
         comps.update(
             danger=danger, lead_gap_m=min(lead.gap, 1e3), lead_closing_mps=lead.closing,
@@ -349,7 +369,7 @@ class SafeFusionController:
             accel_override=cmd.accel - accel, steer_lo=lo, steer_hi=hi, steer_fused=cmd.steer,
             steer_override=steer - cmd.steer, safety_long=1.0 if accel < cmd.accel else 0.0,
             safety_lat=1.0 if steer != cmd.steer else 0.0, v_allowed_mps=v_allowed,
-            target_speed_kmh=pc["target_speed_kmh"],
+            target_speed_kmh=pc["target_speed_kmh"], e_ref_m=e_ref,
             invalid_input=max(comps.get("invalid_input", 0.0), lc.get("invalid_obs", 0.0), float(f.invalid)),
             apf_vehicles=float(f.n_vehicles),
         )
@@ -374,12 +394,10 @@ class ProfileFusionController:
     def act(self, sensors: TorcsSensors) -> Command:
         lc = self.policy.act(sensors).components
         f = apf_paper(sensors.opponents, PAPER_APF)
-        pc = self.tracking.act(sensors).components
+        p = self.tracking.act(sensors)
+        pc = p.components
         cmd = fuse(lc["delta_l"], lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"])
-        v = float(sensors.speed_x) / MPS_TO_KMH
-        e = float(sensors.track_pos) * 0.5 * self.profile.track.width
-        a_curve, _ = self.profile.accel_limit(float(sensors.track_s_m), e, v)
-        cap = accel_command(a_curve, v, self.vehicle, int(sensors.gear))
+        a_curve, cap = pc["a_curve_mps2"], pc["accel_cap"]
         accel = min(cmd.accel, cap)
         self.tracking.observe_applied(cmd.steer, accel)
         comps = dict(cmd.components)
@@ -393,7 +411,7 @@ def make_safe_fusion(ctx: ControllerContext, params: SafetyParams = DEFAULT_SAFE
     if ctx.track is None:
         raise ValueError(f"{name} needs the track (ControllerContext.track)")
     return SafeFusionController(name, load_policy(ctx.policy_path), ctx.track, ctx.vehicle or VehicleParams(),
-                                params)
+                                params, ctx.step_length_s)
 
 
 @register("fusion_safe", "the paper's fusion + adaptive weights + safety layer (IDM/RSS envelope, lane check, "

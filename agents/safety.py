@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from cosim.dynamics import GRAVITY, VehicleParams
 from cosim.geometry import Track
@@ -227,3 +228,84 @@ def in_path(ob: Obstacle, ego: EgoState, half_widths: float, lat_margin: float, 
         if abs(e_o - (ego.e + toward)) < reach:
             return True
     return False
+
+
+# ------------------------------------------------------------------------------------------ lane choice
+@dataclass(frozen=True)
+class LaneChoiceParams:
+    """MOBIL-style lane choice (Kesting, Treiber, Helbing 2007): change when the ego's IDM acceleration in
+    the target gains ``gain_mps2`` [m/s^2] (``home_gain_mps2`` to return home, usually <= 0: a bias), the new
+    follower need not brake harder than ``b_safe_mps2`` [m/s^2], nobody is beside the ego there
+    (``long_margin_m`` [m]), and ``hold_s`` [s] passed since the last change."""
+
+    gain_mps2: float = 0.3
+    home_gain_mps2: float = -0.05
+    b_safe_mps2: float = 2.0
+    long_margin_m: float = 3.0
+    hold_s: float = 3.0
+
+
+class LaneChooser:
+    """Chooses the lateral reference ``e_ref`` [m] among ``home`` (the axis, or the start lane) and the lane
+    centres next to the current reference, from the vehicles in the track frame (see LaneChoiceParams).
+
+    The IDM used to score a lane is passed in as ``accel(gap, closing)`` (None gap = free road) so the caller's
+    parameters and speed profile apply. Per call, one step of ``dt`` [s]."""
+
+    def __init__(self, home: float, lane_centres: list[float], half_widths: float, half_lengths: float,
+                 lat_margin: float, params: LaneChoiceParams, dt: float) -> None:
+        self.home, self.centres = home, sorted(lane_centres)
+        self.half_widths, self.half_lengths, self.lat_margin = half_widths, half_lengths, lat_margin
+        self.params, self.dt = params, dt
+        self.e_ref = home
+        self._since = math.inf
+
+    def reset(self) -> None:
+        self.e_ref = self.home
+        self._since = math.inf
+
+    def _options(self) -> list[float]:
+        pts = sorted({*self.centres, self.home})
+        i = min(range(len(pts)), key=lambda k: abs(pts[k] - self.e_ref))
+        return [pts[j] for j in (i - 1, i + 1) if 0 <= j < len(pts)]
+
+    def _lane_accel(self, e_c: float, ego: EgoState, obs: list[Obstacle], accel: Any) -> float:
+        """The ego's IDM acceleration behind the vehicles ahead in the lane centred at ``e_c``."""
+        reach = self.half_widths + self.lat_margin
+        a = accel(None, 0.0)
+        for ob in obs:
+            if ob.ds > 0.0 and abs(ob.e - e_c) < reach:
+                a = min(a, accel(max(ob.gap, 0.0), ego.v_s - ob.v_s))
+        return float(a)
+
+    def _safe_to_move(self, e_c: float, ego: EgoState, obs: list[Obstacle], idm_follower: Any) -> bool:
+        """Nobody beside the ego in the band it sweeps to ``e_c``; the new follower need not brake hard."""
+        reach = self.half_widths + self.lat_margin
+        lo, hi = min(e_c, ego.e), max(e_c, ego.e)
+        for ob in obs:
+            if not (lo - reach < ob.e < hi + reach) or abs(ob.e - ego.e) < self.half_widths:
+                continue  # outside the swept band, or in the ego's own lane (the envelope's business)
+            if abs(ob.ds) < self.half_lengths + self.params.long_margin_m:
+                return False
+            if ob.ds < 0.0 and abs(ob.e - e_c) < reach and idm_follower(ob, max(ob.gap, 0.0)) < -self.params.b_safe_mps2:
+                return False
+        return True
+
+    def update(self, ego: EgoState, obs: list[Obstacle], accel: Any, idm_follower: Any) -> float:
+        """One decision step; returns the lateral reference e_ref [m].
+
+        ``accel(gap, closing)``: the ego's IDM acceleration behind a vehicle (gap None = free road);
+        ``idm_follower(obstacle, gap)``: a follower's IDM acceleration behind the ego."""
+        self._since += self.dt
+        if self._since < self.params.hold_s:
+            return self.e_ref
+        a_here = self._lane_accel(self.e_ref, ego, obs, accel)
+        best, best_gain = None, 0.0
+        for e_c in self._options():
+            need = self.params.home_gain_mps2 if e_c == self.home else self.params.gain_mps2
+            gain = self._lane_accel(e_c, ego, obs, accel) - a_here
+            if gain > need and (best is None or gain > best_gain) and self._safe_to_move(e_c, ego, obs, idm_follower):
+                best, best_gain = e_c, gain
+        if best is not None:
+            self.e_ref, self._since = best, 0.0
+        return self.e_ref

@@ -91,37 +91,62 @@ def smoothed_curvature(track: Track, window_m: float) -> np.ndarray:
     return out
 
 
+@dataclass(frozen=True, slots=True)
+class ProfilePoint:
+    """The profile at the ego: ``v_allowed`` [m/s] (the backward pass), ``v_here`` [m/s] (v_max at the ego),
+    ``a_limit`` [m/s^2] (the acceleration bound of :meth:`SpeedProfile.accel_limit`)."""
+
+    v_allowed: float
+    v_here: float
+    a_limit: float
+
+
 class SpeedProfile:
-    """The speed profile of one track for one vehicle (friction ``mu``) and cruise speed (see the module)."""
+    """The speed profile of one track for one vehicle (friction ``mu``) and cruise speed (see the module).
+
+    The smoothed curvature and the speed limits are tabulated once on a grid of ``step_m`` round the loop;
+    a query reads the window ahead of the ego from it (no search), so a step costs tens of microseconds.
+    """
 
     def __init__(self, track: Track, mu: float = 1.0, cruise_mps: float = math.inf,
                  params: SpeedProfileParams = DEFAULT_PROFILE) -> None:
         self.track, self.params = track, params
         self.a_lat_max = params.lat_share * mu * GRAVITY
         self.cruise_mps = float(cruise_mps)
-        self._s = np.asarray(track.s_nodes, dtype=float)
-        self._kappa = smoothed_curvature(track, params.curvature_window_m)
-        limits = np.array([track.speed_limit_at(float(x)) for x in self._s])
+        s_nodes = np.asarray(track.s_nodes, dtype=float)
+        kappa_nodes = smoothed_curvature(track, params.curvature_window_m)
+        n = max(8, int(math.ceil(track.length / params.step_m)))
+        self._ds = track.length / n
+        grid = np.arange(n) * self._ds
+        self._kappa = np.interp(grid, s_nodes, kappa_nodes, period=track.length)
+        limits = np.array([track.speed_limit_at(float(x)) for x in grid])
         self._limit = np.minimum(limits, self.cruise_mps)
-        self._v_top = float(self._limit.max())
-        self.lookahead_m = self._v_top ** 2 / (2.0 * params.a_brake_mps2) + params.margin_m
-        self._offsets = np.arange(0.0, self.lookahead_m + params.step_m, params.step_m)
+        self._n = n
+        v_top = float(self._limit.max())
+        self.lookahead_m = v_top ** 2 / (2.0 * params.a_brake_mps2) + params.margin_m
+        self._k_ahead = np.arange(int(math.ceil(self.lookahead_m / self._ds)) + 1)
+        self._offsets = self._k_ahead * self._ds
+        self._two_a_off = 2.0 * params.a_brake_mps2 * self._offsets
+        self._last: tuple[tuple[float, float, float], ProfilePoint] | None = None
 
     def kappa_at(self, s: float | np.ndarray) -> np.ndarray:
         """Smoothed axis curvature [1/m] at arc lengths ``s`` [m] (wrapping)."""
         s_arr = np.mod(np.asarray(s, dtype=float), self.track.length)
-        return np.interp(s_arr, self._s, self._kappa, period=self.track.length)
+        grid = np.arange(self._n + 1) * self._ds
+        return np.interp(s_arr, grid, np.append(self._kappa, self._kappa[0]))
+
+    def _v_max_of(self, kappa: np.ndarray, limit: np.ndarray, e: float) -> np.ndarray:
+        # curvature of the parallel path at offset e (+ left): tighter on the inner side of the curve
+        k_path = np.abs(kappa) / np.maximum(1.0 - kappa * e, 0.2)
+        with np.errstate(divide="ignore"):
+            v_curve = np.sqrt(self.a_lat_max / k_path)
+        return np.maximum(np.minimum(v_curve, limit), self.params.min_speed_mps)
 
     def v_max(self, s: float | np.ndarray, e: float = 0.0) -> np.ndarray:
         """``min(v_curve, speed limit, cruise)`` [m/s] at arc lengths ``s`` [m], on the path at offset ``e`` [m]."""
         s_arr = np.mod(np.asarray(s, dtype=float), self.track.length)
-        k = self.kappa_at(s_arr)
-        # curvature of the parallel path at offset e (+ left): tighter on the inner side of the curve
-        k_path = np.abs(k) / np.maximum(1.0 - k * e, 0.2)
-        with np.errstate(divide="ignore"):
-            v_curve = np.sqrt(self.a_lat_max / k_path)
-        limit = np.interp(s_arr, self._s, self._limit, period=self.track.length)
-        return np.maximum(np.minimum(v_curve, limit), self.params.min_speed_mps)
+        i = np.minimum((s_arr / self._ds).astype(int), self._n - 1)
+        return self._v_max_of(self.kappa_at(s_arr), self._limit[i], e)
 
     def backward_pass(self, v_max: np.ndarray, ds: float) -> np.ndarray:
         """Speeds [m/s] from which every later point of ``v_max`` (spaced ``ds`` [m]) is reachable by
@@ -135,16 +160,30 @@ class SpeedProfile:
     def lap_profile(self, e: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
         """(s [m], v_allowed [m/s]) over a whole lap at offset ``e``: the backward pass run round the loop
         twice so the braking before the start line is included."""
-        ds = self.params.step_m
-        s = np.arange(0.0, self.track.length, ds)
-        vm = self.v_max(np.concatenate((s, s + self.track.length)), e)
-        v = self.backward_pass(vm, ds)
-        return s, v[: len(s)]
+        s = np.arange(self._n) * self._ds
+        vm = self._v_max_of(np.tile(self._kappa, 2), np.tile(self._limit, 2), e)
+        v = self.backward_pass(vm, self._ds)
+        return s, v[: self._n]
+
+    def at(self, s: float, e: float, v: float) -> ProfilePoint:
+        """The profile at the ego (arc length ``s`` [m], offset ``e`` [m], speed ``v`` [m/s]); the last
+        query is cached, so the controllers of one step share it."""
+        key = (s, e, v)
+        if self._last is not None and self._last[0] == key:
+            return self._last[1]
+        i0 = int(s / self._ds) % self._n
+        idx = (self._k_ahead + i0) % self._n
+        ahead = self._v_max_of(self._kappa[idx], self._limit[idx], e)
+        v_allowed = float(np.min(np.sqrt(ahead * ahead + self._two_a_off)))
+        v_here = float(ahead[0])
+        req = float(np.min((ahead[1:] ** 2 - v * v) / (2.0 * self._offsets[1:])))
+        point = ProfilePoint(v_allowed, v_here, min(self.params.k_speed * (v_here - v), req))
+        self._last = (key, point)
+        return point
 
     def allowed_speed(self, s: float, e: float = 0.0) -> float:
         """``v_allowed`` [m/s] at the ego (arc length ``s`` [m], offset ``e`` [m]): the backward pass's value."""
-        ahead = self.v_max(s + self._offsets, e)
-        return float(np.min(np.sqrt(ahead * ahead + 2.0 * self.params.a_brake_mps2 * self._offsets)))
+        return self.at(s, e, 0.0).v_allowed
 
     def accel_limit(self, s: float, e: float, v: float) -> tuple[float, float]:
         """(acceleration bound [m/s^2], v_max at the ego [m/s]) for the ego at speed ``v`` [m/s].
@@ -153,8 +192,5 @@ class SpeedProfile:
         deceleration ``(v_max(s')^2 - v^2) / (2 (s' - s))`` that reaches each of them at its ``v_max``
         (negative: brake at least that hard now). It is applied as an upper bound on the acceleration.
         """
-        ahead = self.v_max(s + self._offsets, e)
-        v_here = float(ahead[0])
-        d = self._offsets[1:]
-        req = float(np.min((ahead[1:] ** 2 - v * v) / (2.0 * d)))
-        return min(self.params.k_speed * (v_here - v), req), v_here
+        p = self.at(s, e, v)
+        return p.a_limit, p.v_here
