@@ -101,6 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_train_command(sub)
     from cosim.batch import add_batch_commands
     add_batch_commands(sub)
+    from cosim.tune import add_tune_command
+    add_tune_command(sub)
     # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
     return parser
 

@@ -1,0 +1,250 @@
+"""``cosim tune``: calibrate ``fusion_safe``'s weights and safety parameters with Optuna over a suite.
+
+One trial = one parameter set (a preset file ``DIR/trials/trial_N.toml``) run as a batch over the training
+suite's scenarios and seeds (worker processes, crash isolation: :func:`cosim.batch.run_batch`). Its cost,
+minimised (per run, means over the suite)::
+
+    cost = 100 * collisions + 50 * off-road events + 5 * impact speed [m/s] - mean speed [m/s]
+
+(impact speed: the relative speed at each collision's first contact, summed per run). The study lives in
+``DIR/study.db`` (SQLite, Optuna's RDB storage; TPE sampler with a fixed seed), so an interrupted tuning
+resumes with ``--resume`` and optuna-dashboard can show it. At the end the best trial is written as a
+named preset, ``DIR/NAME.toml`` (default ``fusion_safe_tuned``), which :mod:`agents.safe_controllers`
+registers as a controller when it is in ``agents/presets/`` or named by ``$COSIM_PRESETS``; the preset is a
+function of the study alone (:func:`preset_from_study`). Then the tuned preset, ``fusion_safe`` with its
+defaults and the paper's ``fusion`` run on the training suite and on the validation suite (which tuning
+never saw), and ``DIR/report.md`` compares them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import sys
+from dataclasses import fields, replace
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from agents.safe_controllers import DEFAULT_SAFETY, SafetyParams, params_to_toml, register_presets
+from cosim.batch import Job, make_jobs, run_batch
+from cosim.suites import load_suite, parse_seeds
+
+STUDY_NAME = "fusion_safe"
+COST_WEIGHTS = {"collisions": 100.0, "offroad_events": 50.0, "impact_speed_mps": 5.0, "speed_mean_mps": -1.0}
+
+# the search space: name -> (low, high); the three fusion weights are sampled as raw shares and normalised
+SPACE: dict[str, tuple[float, float]] = {
+    "w_policy": (0.05, 1.0),
+    "w_apf": (0.05, 1.0),
+    "w_tracking": (0.05, 1.0),
+    "beta_extra": (0.0, 0.5),
+    "ttc_warn_s": (2.5, 6.0),
+    "idm_T_s": (0.8, 2.0),
+    "idm_s0_m": (1.5, 4.0),
+    "idm_b": (2.0, 4.0),
+    "rss_a_bmin": (4.0, 8.0),
+    "cbf_gamma": (0.5, 3.0),
+    "lat_margin_m": (0.2, 0.8),
+    "lane_gain_mps2": (0.1, 1.0),
+    "lat_share": (0.5, 0.85),
+    "a_brake_mps2": (2.0, 5.0),
+}
+
+
+def params_from_trial(values: dict[str, float], base: SafetyParams = DEFAULT_SAFETY) -> SafetyParams:
+    """SafetyParams from a trial's sampled values (see :data:`SPACE`)."""
+    w = values["w_policy"] + values["w_apf"] + values["w_tracking"]
+    alpha, beta = values["w_policy"] / w, values["w_apf"] / w
+    lam = 1.0 - alpha - beta
+    plain = {k: values[k] for k in SPACE if k in {f.name for f in fields(SafetyParams)}}
+    profile = replace(base.profile, lat_share=values["lat_share"], a_brake_mps2=values["a_brake_mps2"])
+    return replace(base, alpha=alpha, beta=beta, lam=max(lam, 0.0), beta_max=min(1.0, beta + values["beta_extra"]),
+                   profile=profile, **plain)
+
+
+def impact_speeds(out: Path, jobs: list[Job]) -> dict[tuple[str, str, int], float]:
+    """Sum of the collisions' relative speeds at first contact [m/s] per run (from collisions.parquet)."""
+    from cosim.batch import run_dir
+
+    res = {}
+    for job in jobs:
+        path = run_dir(out, job) / "collisions.parquet"
+        total = 0.0
+        if path.is_file():
+            df = pd.read_parquet(path)
+            if len(df):
+                total = float(df["rel_speed_mps"].sum())
+        res[(job.scenario, job.controller, job.seed)] = total
+    return res
+
+
+def score(summary: pd.DataFrame, impacts: dict[tuple[str, str, int], float]) -> dict[str, float]:
+    """Per-run means of the cost's terms and the cost itself (failed runs count as one collision)."""
+    s = summary.copy()
+    failed = s["status"].isin(["failed", "error"])
+    s["impact_speed_mps"] = [impacts.get((r.scenario, r.controller, int(r.seed)), 0.0) for r in s.itertuples()]
+    s.loc[failed, "collisions"] = s.loc[failed, "collisions"].fillna(0).clip(lower=1)
+    terms = {k: float(pd.to_numeric(s[k], errors="coerce").fillna(0.0).mean()) for k in COST_WEIGHTS}
+    terms["cost"] = sum(COST_WEIGHTS[k] * v for k, v in terms.items())
+    return terms
+
+
+def _jobs(suite: str, controllers: list[str], seeds: list[int] | None, duration_s: float | None) -> list[Job]:
+    s = load_suite(suite)
+    return make_jobs(s.scenarios, controllers, seeds or s.seeds,
+                     duration_s=duration_s if duration_s is not None else s.duration_s)
+
+
+def _use_presets(*paths: Path) -> None:
+    """Make the preset files visible to this process and to the batch's worker processes."""
+    os.environ["COSIM_PRESETS"] = os.pathsep.join(str(p) for p in paths)
+    register_presets()
+
+
+def open_study(out: Path, sampler_seed: int = 0, create: bool = True) -> Any:
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    storage = f"sqlite:///{(out / 'study.db').resolve()}"
+    sampler = optuna.samplers.TPESampler(seed=sampler_seed, n_startup_trials=8)
+    if create:
+        return optuna.create_study(study_name=STUDY_NAME, storage=storage, sampler=sampler, direction="minimize",
+                                   load_if_exists=True)
+    return optuna.load_study(study_name=STUDY_NAME, storage=storage, sampler=sampler)
+
+
+def preset_from_study(out: Path, name: str = "fusion_safe_tuned") -> str:
+    """The preset file's text for the study's best trial (a function of the stored study alone)."""
+    study = open_study(out, create=False)
+    best = study.best_trial
+    params = params_from_trial(dict(best.params))
+    return params_to_toml(name, params, f"fusion_safe tuned by cosim tune (trial {best.number}, cost "
+                          f"{best.value:.3f})", {"study": "study.db", "trial": best.number})
+
+
+def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: list[int] | None = None,
+         workers: int = 1, name: str = "fusion_safe_tuned", duration_s: float | None = None,
+         sampler_seed: int = 0, evaluate: bool = True, progress: bool = False) -> Path:
+    """Run (or resume) the study to ``trials`` finished trials, write the preset and the report."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "trials").mkdir(exist_ok=True)
+    study = open_study(out, sampler_seed)
+    import optuna
+
+    done = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
+    for t in study.trials:  # a trial interrupted mid-run is re-asked, not left RUNNING
+        if t.state == optuna.trial.TrialState.RUNNING:
+            study.tell(t.number, state=optuna.trial.TrialState.FAIL)
+    while len(done) < trials:
+        trial = study.ask({k: optuna.distributions.FloatDistribution(lo, hi) for k, (lo, hi) in SPACE.items()})
+        params = params_from_trial(dict(trial.params))
+        tname = f"tune_trial_{trial.number}"
+        path = out / "trials" / f"{tname}.toml"
+        path.write_text(params_to_toml(tname, params, f"cosim tune trial {trial.number}"), encoding="utf-8")
+        _use_presets(path)
+        jobs = _jobs(train, [tname], seeds, duration_s)
+        runs = out / "trial_runs" / str(trial.number)
+        summary = run_batch(jobs, runs, workers=workers, progress=progress)
+        terms = score(summary, impact_speeds(runs, jobs))
+        kept = summary.copy()
+        kept.attrs = {}  # run_batch's timing tables stay out of the file
+        kept.to_parquet(out / "trials" / f"{tname}.summary.parquet", index=False)
+        shutil.rmtree(runs, ignore_errors=True)  # the traces of a trial are not kept, its summary is
+        for k, v in terms.items():
+            trial.set_user_attr(k, v)
+        study.tell(trial, terms["cost"])
+        done.append(trial)
+        print(f"tune: trial {trial.number}: cost {terms['cost']:.2f} (collisions {terms['collisions']:.2f}, "
+              f"off-road {terms['offroad_events']:.2f}, speed {terms['speed_mean_mps']:.2f} m/s)", file=sys.stderr)
+    preset = out / f"{name}.toml"
+    preset.write_text(preset_from_study(out, name), encoding="utf-8")
+    print(f"tune: best trial {study.best_trial.number}, cost {study.best_value:.3f} -> {preset}", file=sys.stderr)
+    if evaluate:
+        write_report(out, train, validate, preset, name, seeds, workers, duration_s)
+    return preset
+
+
+def write_report(out: Path, train: str, validate: str | None, preset: Path, name: str,
+                 seeds: list[int] | None, workers: int, duration_s: float | None) -> Path:
+    """Run the tuned preset, fusion_safe and the paper's fusion on both suites; ``DIR/report.md``."""
+    from analysis.report import write_report as batch_report
+
+    _use_presets(preset)
+    ctrls = ["fusion", "fusion_safe", name]
+    lines = [f"# cosim tune: {name}", "", f"Preset: `{preset.name}` (from `study.db`). Training suite "
+             f"`{train}`; validation suite `{validate or '-'}` (never seen by tuning). Cost per run: "
+             + " + ".join(f"{w:g} * {k}" for k, w in COST_WEIGHTS.items()) + ".", ""]
+    study = open_study(out, create=False)
+    best = study.best_trial
+    lines += ["Best trial parameters:", "", "| parameter | value |", "|---|---|"]
+    lines += [f"| {k} | {v:.4g} |" for k, v in best.params.items()]
+    lines += ["", f"{len(study.trials)} trials; cost of the best {best.value:.3f}.", ""]
+    for label, suite in (("training", train), ("validation", validate)):
+        if not suite:
+            continue
+        jobs = _jobs(suite, ctrls, seeds, duration_s)
+        d = out / f"eval_{label}"
+        summary = run_batch(jobs, d, workers=workers, progress=False)
+        batch_report(d)
+        impacts = impact_speeds(d, jobs)
+        rows = []
+        for c in ctrls:
+            t = score(summary[summary["controller"] == c], impacts)
+            g = summary[summary["controller"] == c]
+            rows.append(f"| {c} | {len(g)} | {t['collisions']:.2f} | {int((g['collisions'] > 0).sum())} | "
+                        f"{t['offroad_events']:.2f} | {t['impact_speed_mps']:.2f} | {t['speed_mean_mps']:.2f} | "
+                        f"{pd.to_numeric(g['lat_dev_mean_m']).mean():.2f} | {t['cost']:.2f} |")
+        lines += [f"## {label} suite `{suite}`", "",
+                  "| controller | runs | collisions/run | runs with a collision | off-road/run | impact speed/run "
+                  "[m/s] | mean speed [m/s] | mean abs lateral dev [m] | cost |",
+                  "|---|---|---|---|---|---|---|---|---|", *rows, "",
+                  f"Per scenario: [`eval_{label}/report.md`](eval_{label}/report.md).", ""]
+    path = out / "report.md"
+    path.write_text("\n".join(lines), encoding="utf-8")
+    print(f"wrote {path}", file=sys.stderr)
+    return path
+
+
+def cmd_tune(args: argparse.Namespace) -> int:
+    from cosim.runner import check_writable
+
+    load_suite(args.suite)
+    if args.validate:
+        load_suite(args.validate)
+    if not args.trials >= 1:
+        print(f"cosim: error: --trials: must be >= 1, got {args.trials}", file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    check_writable(out)
+    if (out / "study.db").exists() and not args.resume:
+        print(f"cosim: error: {out}: holds a study already (pass --resume to continue it)", file=sys.stderr)
+        return 2
+    seeds = parse_seeds(args.seeds) if args.seeds else None
+    tune(args.suite, args.validate, args.trials, out, seeds=seeds, workers=args.workers, name=args.name,
+         duration_s=args.duration, sampler_seed=args.sampler_seed, evaluate=not args.no_eval,
+         progress=not args.no_progress)
+    return 0
+
+
+def add_tune_command(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("tune", help="calibrate fusion_safe's weights and safety parameters with Optuna",
+                       description=__doc__.splitlines()[0])
+    p.add_argument("suite", help="training suite")
+    p.add_argument("--validate", default=None, help="validation suite (never seen by tuning)")
+    p.add_argument("--trials", type=int, default=20, help="finished trials to reach (default 20)")
+    p.add_argument("--out", type=Path, required=True, help="study folder (study.db, trials/, the preset, report.md)")
+    p.add_argument("--seeds", default=None, help="seeds per scenario (default: the suite's)")
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--name", default="fusion_safe_tuned", help="the preset's (controller's) name")
+    p.add_argument("--duration", type=float, default=None, help="override every scenario's duration [s]")
+    p.add_argument("--sampler-seed", type=int, default=0)
+    p.add_argument("--resume", action="store_true", help="continue the study in --out")
+    p.add_argument("--no-eval", action="store_true", help="write the preset only (no comparison runs)")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=cmd_tune)
+
+
+__all__ = ["SPACE", "add_tune_command", "params_from_trial", "preset_from_study", "score", "tune"]
