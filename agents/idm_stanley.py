@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from agents.base import Command, Controller
+from agents.base import NOTHING_EXTRA, Command, Controller
 from agents.registry import ControllerContext, register
 from agents.safety import (
     LaneChoiceParams,
@@ -78,8 +78,7 @@ class IDMStanleyController:
     """IDM + Stanley (see the module docstring). Components: ``a_idm_mps2``, ``a_curve_mps2``,
     ``v_allowed_mps``, ``lead_gap_m``, ``lane_offset_m``, ``stanley_rad`` and the commands."""
 
-    drives_in_sumo = False
-    needs_range_finders = False
+    requirements = NOTHING_EXTRA  # angle, trackPos, speeds, nearby vehicles: no rays
 
     def __init__(self, track: Track, vehicle: VehicleParams, params: IDMStanleyParams = IDMStanleyParams(),
                  cruise_mps: float = math.inf, step_s: float = 0.1) -> None:

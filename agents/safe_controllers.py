@@ -199,7 +199,6 @@ class ProfileTracking(PathTrackingController):
     paper's slow-down with steering is replaced by the profile), its throttle bounded by the profile."""
 
     name = "tracking_profile"
-    needs_range_finders = False
 
     def __init__(self, profile: SpeedProfile, vehicle: VehicleParams, bound: bool = True) -> None:
         super().__init__(replace(PAPER_TRACKING, steer_slowdown_kmh=0.0))
@@ -253,12 +252,10 @@ class SafeFusionController:
     and ``safety_lat`` (1.0 when the layer overrode that channel), ``v_allowed_mps``.
     """
 
-    drives_in_sumo = False
-    needs_range_finders = True
-
     def __init__(self, name: str, policy: DDPGController, track: Track, vehicle: VehicleParams,
                  params: SafetyParams = DEFAULT_SAFETY, step_s: float = 0.1) -> None:
         self.name, self.policy, self.track, self.vehicle, self.params = name, policy, track, vehicle, params
+        self.requirements = policy.requirements
         self.profile = SpeedProfile(track, vehicle.mu, params.cruise_factor * track.max_speed_limit, params.profile)
         self.tracking = ProfileTracking(self.profile, vehicle, bound=False)
         self._half_widths = 0.5 * (vehicle.width + OTHER_WIDTH_M)
@@ -380,11 +377,9 @@ class ProfileFusionController:
     """``fusion_profile``: the paper's fusion (fixed weights, paper APF) with the profile as the tracking
     target, its acceleration bounded by the curve speed profile only (no traffic safety layer)."""
 
-    drives_in_sumo = False
-    needs_range_finders = True
-
     def __init__(self, name: str, policy: DDPGController, profile: SpeedProfile, vehicle: VehicleParams) -> None:
         self.name, self.policy, self.profile, self.vehicle = name, policy, profile, vehicle
+        self.requirements = policy.requirements
         self.tracking = ProfileTracking(profile, vehicle, bound=False)
 
     def reset(self, seed: int | None = None) -> None:
