@@ -344,9 +344,10 @@ class SafeFusionController:
                               ttc_crit=p.ttc_crit_s, gap_crit=p.idm_s0_m) if lead.n else 0.0
         alpha, beta, lam = adaptive_weights(p.alpha, p.beta, p.lam, danger, p.beta_max)
         # (4) the paper's three terms
-        lc = self.policy.act(sensors).components
-        f = apf_paper(sensors.opponents, PAPER_APF)
+        # in another lane than the axis, the policy and path tracking both see the offset from that lane
         rel = sensors if e_ref == 0.0 else replace(sensors, track_pos=(ego.e - e_ref) / (0.5 * tr.width))
+        lc = self.policy.act(rel).components
+        f = apf_paper(sensors.opponents, PAPER_APF)
         pc = self.tracking.act(rel, point).components
         cmd = fuse(lc["delta_l"], lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"],
                    FusionWeights(alpha, beta, lam))
