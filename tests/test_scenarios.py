@@ -32,6 +32,7 @@ GOLDEN_DIR = Path(__file__).parent / "golden"
 SEEDS = (0, 1)
 PAPER = load_suite("paper").scenarios
 EXTENDED = load_suite("extended").scenarios
+SAFETY = load_suite("safety").scenarios  # the paper's fusion collides here; fusion_safe must not
 # metric -> (absolute tolerance, relative tolerance); a value passes if within either
 TOLERANCES: dict[str, tuple[float, float]] = {
     "collisions": (0.0, 0.0),
@@ -54,7 +55,7 @@ def controllers_for(scenario: str) -> list[str]:
 def results(tmp_path_factory: pytest.TempPathFactory):
     out = tmp_path_factory.mktemp("scenario_suite")
     jobs = []
-    for scn in (*PAPER, *EXTENDED):
+    for scn in (*PAPER, *EXTENDED, *SAFETY):
         jobs += make_jobs([scn], controllers_for(scn), SEEDS)
     summary = run_batch(jobs, out, workers=2, progress=False, timeout_s=600)
     failed = summary[summary["status"].isin(["failed", "error"])]
@@ -79,7 +80,7 @@ def test_fusion_is_safe_in_the_paper_scenes(results, scenario: str, seed: int) -
     assert r["status"] == "ok", f"{scenario} seed {seed}: status {r['status']}"
 
 
-@pytest.mark.parametrize("scenario", EXTENDED)
+@pytest.mark.parametrize("scenario", (*EXTENDED, *SAFETY))
 def test_extended_scenarios_keep_their_stated_bounds(results, scenario: str) -> None:
     bounds = load_scenario(scenario).bounds
     assert bounds, f"{scenario}: the scenario file states no [bounds.CONTROLLER] table"
@@ -106,6 +107,18 @@ def test_every_scenario_runs_for_fusion_and_sumo(results, scenario: str) -> None
             r = _row(results, scenario, ctrl, seed)
             assert r["status"] in ("ok", "lost"), f"{scenario} {ctrl} seed {seed}: {r['status']} {r['error']}"
             assert r["steps"] > 0
+
+
+@pytest.mark.parametrize("scenario", SAFETY)
+def test_the_paper_fusion_collides_where_fusion_safe_does_not(results, scenario: str) -> None:
+    for seed in SEEDS:
+        assert _row(results, scenario, "fusion", seed)["collisions"] > 0, (
+            f"{scenario} seed {seed}: the paper's fusion no longer collides: the scenario lost its point")
+        r = _row(results, scenario, "fusion_safe", seed)
+        assert r["collisions"] == 0 and r["offroad_events"] == 0, (
+            f"{scenario} seed {seed}: fusion_safe collided {r['collisions']} / left the road {r['offroad_events']}")
+        tr = results.trace(scenario, "fusion_safe", seed)
+        assert tr["safety_long"].max() == 1.0, f"{scenario} seed {seed}: the safety layer never intervened"
 
 
 # ------------------------------------------------------------------------- Figure 5, qualitatively
@@ -181,7 +194,7 @@ def _close(old: float, new: float, tol: tuple[float, float]) -> bool:
     return abs(new - old) <= max(tol[0], tol[1] * abs(old))
 
 
-@pytest.mark.parametrize("scenario", (*PAPER, *EXTENDED))
+@pytest.mark.parametrize("scenario", (*PAPER, *EXTENDED, *SAFETY))
 def test_golden_metrics(results, scenario: str, request: pytest.FixtureRequest) -> None:
     path = GOLDEN_DIR / f"{scenario}.json"
     new = _metrics(results, scenario)
