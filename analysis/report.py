@@ -115,13 +115,15 @@ def plot_trajectories(res: Results, scenario: str, path: Path) -> Path | None:
 FUSION_COLUMNS = ("alpha", "beta", "lam", "delta_l", "delta_f", "delta_p", "tau_l", "tau_f", "tau_p")
 
 
-def plot_fusion(res: Results, scenario: str, path: Path) -> Path | None:
-    """Figure 5 of the paper for the first fusion seed of ``scenario`` (None when there is no fusion run)."""
-    runs = res.runs(scenario, "fusion")
+def plot_fusion(res: Results, scenario: str, path: Path, controller: str = "fusion") -> Path | None:
+    """Figure 5 of the paper for the first seed of a fused ``controller`` in ``scenario`` (None when it has no
+    run with the fusion's components). A safety layer's change of each command (applied minus fused:
+    ``steer_override``, ``-accel_override``) is drawn too where the trace has it."""
+    runs = res.runs(scenario, controller)
     runs = runs[runs["status"] != "failed"]
     for seed in sorted(int(s) for s in runs["seed"]):
         try:
-            tr = res.trace(scenario, "fusion", seed)
+            tr = res.trace(scenario, controller, seed)
         except FileNotFoundError:
             continue
         if not tr.empty and set(FUSION_COLUMNS) <= set(tr.columns):
@@ -140,6 +142,10 @@ def plot_fusion(res: Results, scenario: str, path: Path) -> Path | None:
         fused = tr[raw] if raw in tr.columns else (
             tr["alpha"] * tr[f"{sym}_l"] + tr["beta"] * tr[f"{sym}_f"] + tr["lam"] * tr[f"{sym}_p"])
         ax.plot(t, fused, color="k", lw=1.4, label=f"fused {sym}")
+        override = {"steer": "steer_override", "accel": "accel_override"}[applied]
+        if override in tr.columns:  # a safety layer: what it changed, applied minus fused
+            change = tr[override] if applied == "steer" else -tr[override]
+            ax.plot(t, change, color="m", lw=1.0, label="safety layer (applied - fused)")
         if applied in tr.columns:
             ax.plot(t, tr[applied], color="k", lw=0.8, ls=":", label="applied (clipped)")
         for tc in tr.loc[tr["collision"].astype(bool), "time"]:
@@ -148,7 +154,7 @@ def plot_fusion(res: Results, scenario: str, path: Path) -> Path | None:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper right", ncol=3)
     axes[1].set_xlabel("time [s]")
-    axes[0].set_title(f"{scenario}: fusion command decomposition (seed {seed}; red = collision)")
+    axes[0].set_title(f"{scenario}: {controller} command decomposition (seed {seed}; red = collision)")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -184,6 +190,46 @@ def plot_comparison(by: pd.DataFrame, path: Path) -> Path | None:
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def safety_section(res: Results, d: Path) -> list[str]:
+    """Per controller over every scenario: runs with a collision, impact speeds (relative speed at first
+    contact, from each run's collisions.parquet), the smallest TTC and a safety layer's interventions."""
+    from cosim.results import run_path
+
+    s = res.summary[res.summary["status"] != "failed"]
+    if s.empty:
+        return []
+    rows = []
+    for ctrl, g in s.groupby("controller", sort=False):
+        impacts: list[float] = []
+        for r in g.itertuples():
+            path = run_path(d, str(r.scenario), str(ctrl), int(r.seed)) / "collisions.parquet"
+            if path.is_file():
+                impacts += pd.read_parquet(path)["rel_speed_mps"].astype(float).tolist()
+        ttc = pd.to_numeric(g["min_ttc_s"], errors="coerce")
+        ttc = ttc[ttc < 1e8]
+        col = pd.to_numeric(g["collisions"], errors="coerce")
+
+        def _mean(c: str, frame: pd.DataFrame = g) -> float:
+            return float(pd.to_numeric(frame[c], errors="coerce").mean()) if c in frame else float("nan")
+
+        rows.append({
+            "controller": ctrl, "runs": len(g), "runs with a collision": int((col > 0).sum()),
+            "collisions": int(col.sum()), "impact speed max [m/s]": max(impacts) if impacts else float("nan"),
+            "impact speed mean [m/s]": float(np.mean(impacts)) if impacts else float("nan"),
+            "min TTC [s]": float(ttc.min()) if len(ttc) else float("nan"),
+            "offroad events": int(pd.to_numeric(g["offroad_events"], errors="coerce").sum()),
+            "accel bounded [% steps]": 100 * _mean("safety_long_share"),
+            "steer bounded [% steps]": 100 * _mean("safety_lat_share"),
+            "largest override [-]": float(pd.to_numeric(g["safety_override_max"], errors="coerce").max())
+            if "safety_override_max" in g else float("nan"),
+        })
+    return ["## Safety per controller (all scenarios)", "",
+            "Impact speed: the relative speed at each collision's first contact. Interventions: steps where a "
+            "safety layer bounded the acceleration or the steering (fusion_safe; - for controllers without one); "
+            "largest override: the largest change it made to either command.", "",
+            _md_table(pd.DataFrame(rows)), ""]
 
 
 def write_report(dir: Path | str) -> Path:
@@ -229,9 +275,12 @@ def write_report(dir: Path | str) -> Path:
         p = plot_trajectories(res, scn, plots / f"traj_{_safe(scn)}.png")
         if p:
             lines += [f"![trajectories]({p.relative_to(d).as_posix()})", ""]
-        p = plot_fusion(res, scn, plots / f"fusion_{_safe(scn)}.png")
-        if p:
-            lines += [f"![fusion decomposition]({p.relative_to(d).as_posix()})", ""]
+        for ctrl in dict.fromkeys(g["controller"]):
+            suffix = "" if ctrl == "fusion" else f"__{_safe(str(ctrl))}"
+            p = plot_fusion(res, scn, plots / f"fusion_{_safe(scn)}{suffix}.png", str(ctrl))
+            if p:
+                lines += [f"![{ctrl} decomposition]({p.relative_to(d).as_posix()})", ""]
+    lines += safety_section(res, d)
     failed = s[s["status"].isin(["failed", "error"])]
     if len(failed):
         lines += ["## Failed runs", "",

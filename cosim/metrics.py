@@ -120,6 +120,16 @@ for _m in (
            aggregate=False),
     Metric("invalid_inputs", "steps with a non-finite command or input", lambda t: int(t["invalid_input"].sum()),
            aggregate=False, empty=0),
+    # a safety layer's interventions (fusion_safe's trace columns safety_long / safety_lat / *_override);
+    # NaN for controllers without one
+    Metric("safety_long_share", "share of steps where a safety layer bounded the acceleration",
+           lambda t: float(t["safety_long"].mean()) if "safety_long" in t else float("nan")),
+    Metric("safety_lat_share", "share of steps where a safety layer bounded the steering",
+           lambda t: float(t["safety_lat"].mean()) if "safety_lat" in t else float("nan")),
+    Metric("safety_override_max", "largest command change by a safety layer (either channel) [-]",
+           lambda t: float(max(t["accel_override"].abs().max(),
+                               t["steer_override"].abs().max() if "steer_override" in t else 0.0))
+           if "accel_override" in t else float("nan")),
 ):
     register_metric(_m)
 

@@ -230,6 +230,9 @@ NOT_IN_GOLDENS: dict[str, str] = {
     "steps": "fixed by the scenario's duration unless the run ends early, which `distance_m` shows",
     "sim_time_s": "as `steps`",
     "invalid_inputs": "a robustness counter, tested in test_robustness.py",
+    "safety_long_share": "fusion_safe's intervention counter (NaN for the other controllers)",
+    "safety_lat_share": "as safety_long_share",
+    "safety_override_max": "as safety_long_share",
 }
 
 
