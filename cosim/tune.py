@@ -65,6 +65,14 @@ def params_from_trial(values: dict[str, float], base: SafetyParams = DEFAULT_SAF
                    profile=profile, **plain)
 
 
+def defaults_as_trial(p: SafetyParams = DEFAULT_SAFETY) -> dict[str, float]:
+    """The sampled values that give ``p`` back through :func:`params_from_trial`."""
+    values = {k: float(getattr(p, k)) for k in SPACE if hasattr(p, k)}
+    values.update(w_policy=p.alpha, w_apf=p.beta, w_tracking=p.lam, beta_extra=p.beta_max - p.beta,
+                  lat_share=p.profile.lat_share, a_brake_mps2=p.profile.a_brake_mps2)
+    return values
+
+
 def impact_speeds(out: Path, jobs: list[Job]) -> dict[tuple[str, str, int], float]:
     """Sum of the collisions' relative speeds at first contact [m/s] per run (from collisions.parquet)."""
     from cosim.batch import run_dir
@@ -134,6 +142,8 @@ def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: lis
     study = open_study(out, sampler_seed)
     import optuna
 
+    if not study.trials:  # the first trial is fusion_safe's defaults: tuning starts from them
+        study.enqueue_trial(defaults_as_trial())
     done = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
     for t in study.trials:  # a trial interrupted mid-run is re-asked, not left RUNNING
         if t.state == optuna.trial.TrialState.RUNNING:

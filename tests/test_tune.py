@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from agents.registry import controller_names
-from agents.safe_controllers import load_preset
+from agents.safe_controllers import DEFAULT_SAFETY, load_preset
 from cosim.cli import main
 from cosim.tune import open_study, params_from_trial, preset_from_study, tune
 
@@ -32,6 +32,8 @@ def test_tuned_preset_is_reproducible_from_its_study_and_the_study_resumes(tiny_
     study = open_study(out, create=False)
     assert name == "fusion_safe_tuned"
     assert params == params_from_trial(study.best_trial.params)
+    # the first trial is fusion_safe's defaults
+    assert params_from_trial(study.trials[0].params) == DEFAULT_SAFETY
     first = [(t.number, t.value, dict(t.params)) for t in study.trials]
     assert len(first) == 2 and all(v is not None for _, v, _ in first)
     # resume: one more trial, the first two kept as they were
