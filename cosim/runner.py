@@ -17,15 +17,19 @@ from typing import Any, cast
 import pandas as pd
 
 from agents.registry import ControllerContext, make_controller
+from cosim import rules
+from cosim.collisions import collision_columns
 from cosim.dynamics import VehicleParams
 from cosim.metrics import summarize
 from cosim.scenario import Scenario, load_scenario
 from cosim.session import SumoError
 from cosim.tracks import load_track
+from cosim.variation import param_columns
 from cosim.world import Snapshot, World
 
-LOST_TRACK_POS = 3.0  # |trackPos| beyond which the ego is lost (far off the road) and the run ends [-]
-BACKWARDS_S = 3.0  # facing backwards this long ends the run [s]
+RUN_END = rules.EVALUATION_END  # a run ends when the ego is lost: |trackPos| > 3 or 3 s facing backwards
+LOST_TRACK_POS = RUN_END.offroad_track_pos
+BACKWARDS_S = RUN_END.backwards_s
 
 
 @dataclass(frozen=True)
@@ -49,6 +53,7 @@ def _row(snap: Snapshot, components: dict[str, float]) -> dict[str, object]:
         "n_neighbours": len(snap.neighbours), "contact": ",".join(c.partners),
         "collision": snap.new_collision, "offroad": snap.offroad, "invalid_input": snap.invalid_input,
         "events": ";".join(snap.fired_events),
+        "reward": rules.paper_reward(snap.sensors.speed_x, snap.sensors.angle),
     }
     row.update(components)
     # the world's flag (a non-finite command) and the controller's (a non-finite input) both count
@@ -106,8 +111,12 @@ def run_episode(
     A SUMO failure mid-run does not raise: the run's status becomes ``error`` with the reason, and the
     steps recorded so far are kept. Bad input (scenario, track, controller name) raises before SUMO starts.
     """
-    scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-    seed = scn.seed if seed is None else seed
+    if isinstance(scenario, Scenario):
+        scn = scenario
+        seed = scn.seed if seed is None else seed
+    else:  # the run's seed also samples the scenario's distributions (cosim.variation)
+        seed = load_scenario(scenario).seed if seed is None else seed
+        scn = load_scenario(scenario, seed=seed)
     if out is not None:
         check_writable(Path(out))  # before the run, not after it
     if duration_s is not None:
@@ -121,13 +130,12 @@ def run_episode(
     n_steps = int(round(scn.duration_s / scn.step_length_s))
     try:
         snap = world.reset()
-        backwards = 0.0
+        end = rules.EndTracker(RUN_END, scn.step_length_s)
         for _ in range(n_steps):
             cmd = ctrl.act(snap.sensors)
             snap = world.step(cmd.steer, cmd.accel)
             rows.append(_row(snap, cmd.components))
-            backwards = backwards + scn.step_length_s if math.cos(snap.sensors.angle) < 0 else 0.0
-            if abs(snap.sensors.track_pos) > LOST_TRACK_POS or backwards >= BACKWARDS_S:
+            if end.update(snap):
                 status = "lost"
                 break
     except SumoError as exc:
@@ -141,13 +149,16 @@ def run_episode(
         collisions=len(mon.collisions), offroad_events=len(mon.offroads),
         wall_time_s=time.perf_counter() - t0, sumo_collision_reports=mon.sumo_reports, error=error,
     )
+    summary.update(collision_columns(mon.collisions))
+    summary.update(param_columns(scn.params))
+    trace.attrs.update(scenario=scn.name, seed=int(seed), params=dict(scn.params))  # Parquet metadata
     collisions = pd.DataFrame(
         [
             {"partner": c.partner, "time_s": c.time_s, "steps": c.steps, "rel_speed_mps": c.rel_speed_mps,
-             "sumo_confirmed": c.sumo_confirmed}
+             "contact_type": c.contact_type, "sumo_confirmed": c.sumo_confirmed}
             for c in mon.collisions
         ],
-        columns=["partner", "time_s", "steps", "rel_speed_mps", "sumo_confirmed"],
+        columns=["partner", "time_s", "steps", "rel_speed_mps", "contact_type", "sumo_confirmed"],
     )
     result = EpisodeResult(trace, summary, collisions)
     if out is not None:

@@ -270,7 +270,7 @@ class World:
         readings = {x.name: x.measure(f) for x in self._others}
         return TorcsSensors(
             angle=proj.heading_error,
-            track_pos=proj.e / (0.5 * self.track.width),
+            track_pos=proj.e / (0.5 * self.track.width_at(proj.s)),  # against the local borders
             track=rays.get(RANGE_FINDERS.name, self._no_track),
             opponents=opponents,
             speed_x=st.vx * MPS_TO_KMH,
@@ -311,6 +311,9 @@ class World:
             elif ev.action == "set_speed":
                 assert ev.speed_mps is not None
                 s.set_speed(ev.vehicle, ev.speed_mps)
+            elif ev.action == "brake":
+                assert ev.decel_mps2 is not None
+                s.brake(ev.vehicle, ev.decel_mps2, ev.speed_mps or 0.0)
             else:
                 s.set_speed(ev.vehicle, 0.0)
             fired.append(f"{ev.action}:{ev.vehicle}")
