@@ -141,4 +141,6 @@ def _idm_stanley(ctx: ControllerContext) -> Controller:
     if ctx.track is None:
         raise ValueError("idm_stanley needs the track (ControllerContext.track)")
     vehicle = ctx.vehicle or VehicleParams()
-    return IDMStanleyController(ctx.track, vehicle, cruise_mps=ctx.track.max_speed_limit, step_s=ctx.step_length_s)
+    from agents.safe_controllers import cruise_speed
+
+    return IDMStanleyController(ctx.track, vehicle, cruise_mps=cruise_speed(ctx, 1.0), step_s=ctx.step_length_s)

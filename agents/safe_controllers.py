@@ -219,12 +219,21 @@ class ProfileTracking(PathTrackingController):
         return Command(cmd.steer, accel, comps)
 
 
+def cruise_speed(ctx: ControllerContext, cruise_factor: float) -> float:
+    """The cruise speed [m/s]: the scenario's ``target_speed_mps`` when it states one, else ``cruise_factor``
+    times the lane speed limits (the profile caps it per edge). The runner's default target is 0.8 x the
+    mean limit; a context whose target differs from that carries the scenario's own."""
+    assert ctx.track is not None
+    if abs(ctx.target_speed_mps - 0.8 * ctx.speed_limit_mps) > 1e-6:
+        return ctx.target_speed_mps
+    return cruise_factor * ctx.track.max_speed_limit
+
+
 def _profile_for(ctx: ControllerContext, params: SpeedProfileParams, cruise_factor: float) -> tuple[SpeedProfile, VehicleParams]:
     if ctx.track is None:
         raise ValueError("this controller needs the track (ControllerContext.track)")
     vehicle = ctx.vehicle or VehicleParams()
-    cruise = cruise_factor * ctx.track.max_speed_limit
-    return SpeedProfile(ctx.track, vehicle.mu, cruise, params), vehicle
+    return SpeedProfile(ctx.track, vehicle.mu, cruise_speed(ctx, cruise_factor), params), vehicle
 
 
 @dataclass
@@ -253,10 +262,11 @@ class SafeFusionController:
     """
 
     def __init__(self, name: str, policy: DDPGController, track: Track, vehicle: VehicleParams,
-                 params: SafetyParams = DEFAULT_SAFETY, step_s: float = 0.1) -> None:
+                 params: SafetyParams = DEFAULT_SAFETY, step_s: float = 0.1, cruise_mps: float | None = None) -> None:
         self.name, self.policy, self.track, self.vehicle, self.params = name, policy, track, vehicle, params
         self.requirements = policy.requirements
-        self.profile = SpeedProfile(track, vehicle.mu, params.cruise_factor * track.max_speed_limit, params.profile)
+        cruise = params.cruise_factor * track.max_speed_limit if cruise_mps is None else cruise_mps
+        self.profile = SpeedProfile(track, vehicle.mu, cruise, params.profile)
         self.tracking = ProfileTracking(self.profile, vehicle, bound=False)
         self._half_widths = 0.5 * (vehicle.width + OTHER_WIDTH_M)
         self._half_lengths = 0.5 * (vehicle.length + OTHER_LENGTH_M)
@@ -407,7 +417,7 @@ def make_safe_fusion(ctx: ControllerContext, params: SafetyParams = DEFAULT_SAFE
     if ctx.track is None:
         raise ValueError(f"{name} needs the track (ControllerContext.track)")
     return SafeFusionController(name, load_policy(ctx.policy_path), ctx.track, ctx.vehicle or VehicleParams(),
-                                params, ctx.step_length_s)
+                                params, ctx.step_length_s, cruise_speed(ctx, params.cruise_factor))
 
 
 @register("fusion_safe", "the paper's fusion + adaptive weights + safety layer (IDM/RSS envelope, lane check, "

@@ -56,3 +56,18 @@ def test_tune_refuses_to_overwrite_a_study(tiny_suite: Path, tmp_path: Path, cap
     assert main(["tune", str(tiny_suite), "--trials", "1", "--out", str(out)]) == 2
     assert "pass --resume" in capsys.readouterr().err
     assert main(["tune", "no_such_suite", "--trials", "1", "--out", str(tmp_path / "u")]) == 2
+
+
+def test_the_shipped_preset_is_the_best_trial_of_its_shipped_study(tmp_path: Path) -> None:
+    import shutil
+
+    from agents.safe_controllers import PRESET_DIR
+
+    shutil.copy(PRESET_DIR / "fusion_safe_tuned.study.db", tmp_path / "study.db")
+    params_of = load_preset(PRESET_DIR / "fusion_safe_tuned.toml")[2]
+    assert params_of == load_preset(_write(tmp_path / "again.toml", preset_from_study(tmp_path)))[2]
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
