@@ -182,3 +182,17 @@ def test_preset_round_trip_and_errors(tmp_path: Path) -> None:
     path.write_text('name = "y"\n[params]\nalpha = 0.9\n')
     with pytest.raises(PresetError, match="sum to 1"):
         load_preset(path)
+
+
+# ------------------------------------------------------------------------------------------ on real SUMO
+def test_the_speed_profile_keeps_path_tracking_on_a_users_tight_net() -> None:
+    """A net made with netconvert from hand-written corners of R 10-15 m: the paper's tracking leaves the
+    road, its profile variant drives a lap and more without leaving it, as fusion_safe does."""
+    from cosim.runner import run_episode
+
+    paper = run_episode("user_tight_corners", "tracking", seed=0, duration_s=60.0).summary
+    assert paper["offroad_events"] > 0
+    for ctrl in ("tracking_profile", "fusion_safe"):
+        s = run_episode("user_tight_corners", ctrl, seed=0, duration_s=60.0).summary
+        assert s["offroad_events"] == 0 and s["collisions"] == 0, (ctrl, s["offroad_events"])
+        assert s["laps"] > 1.0, (ctrl, s["laps"])
