@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from agents.base import NOTHING_EXTRA, Command, Controller
 from agents.registry import ControllerContext, register
 from agents.safety import (
+    FALLBACK_ACCEL,
     LaneChoiceParams,
     LaneChooser,
     accel_command,
@@ -34,6 +35,7 @@ from agents.safety import (
     idm_acceleration,
     in_path,
     obstacles,
+    sensors_usable,
 )
 from agents.speed_profile import SpeedProfile, SpeedProfileParams
 from cosim.dynamics import VehicleParams
@@ -100,6 +102,8 @@ class IDMStanleyController:
         return idm_acceleration(v, v0, gap, closing, a_max=p.a_max, b=p.b, s0=p.s0_m, T=p.T_s, delta=p.delta)
 
     def act(self, sensors: TorcsSensors) -> Command:
+        if not sensors_usable(sensors):
+            return Command(0.0, FALLBACK_ACCEL, {"invalid_input": 1.0})
         p, tr, veh = self.params, self.track, self.vehicle
         ego = ego_state(sensors, tr)
         if self.lanes is None:

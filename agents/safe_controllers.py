@@ -29,6 +29,7 @@ from agents.ddpg import DDPGController
 from agents.fusion import FusionWeights, fuse
 from agents.registry import ControllerContext, register
 from agents.safety import (
+    FALLBACK_ACCEL,
     EgoState,
     LaneChoiceParams,
     LaneChooser,
@@ -42,6 +43,7 @@ from agents.safety import (
     in_path,
     obstacles,
     rss_safe_distance,
+    sensors_usable,
     steer_for_offset,
     time_to_collision,
 )
@@ -206,6 +208,8 @@ class ProfileTracking(PathTrackingController):
 
     def act(self, sensors: TorcsSensors, point: ProfilePoint | None = None) -> Command:
         """``point``: the profile at the ego when the caller computed it already (else computed here)."""
+        if not sensors_usable(sensors):
+            return Command(0.0, FALLBACK_ACCEL, {"invalid_input": 1.0})
         if point is None:
             e = float(sensors.track_pos) * 0.5 * self.profile.track.width
             point = self.profile.at(float(sensors.track_s_m), e, max(float(sensors.speed_x) / MPS_TO_KMH, 0.0))
@@ -336,6 +340,8 @@ class SafeFusionController:
         return max(-1.0, min(1.0, lo)), max(-1.0, min(1.0, hi))
 
     def act(self, sensors: TorcsSensors) -> Command:
+        if not sensors_usable(sensors):  # brake gently, steer straight, say why
+            return Command(0.0, FALLBACK_ACCEL, {"invalid_input": 1.0, "safety_long": 1.0})
         p = self.params
         tr = self.track
         ego = ego_state(sensors, tr)
@@ -398,6 +404,8 @@ class ProfileFusionController:
         self.policy.reset(seed)
 
     def act(self, sensors: TorcsSensors) -> Command:
+        if not sensors_usable(sensors):
+            return Command(0.0, FALLBACK_ACCEL, {"invalid_input": 1.0, "safety_long": 1.0})
         lc = self.policy.act(sensors).components
         f = apf_paper(sensors.opponents, PAPER_APF)
         p = self.tracking.act(sensors)

@@ -185,6 +185,16 @@ class EgoState:
     kappa: float
 
 
+def sensors_usable(sensors: TorcsSensors) -> bool:
+    """Whether the readings the safety layer needs (arc length, trackPos, angle, speeds) are finite."""
+    return math.isfinite(float(sensors.track_s_m) + float(sensors.track_pos) + float(sensors.angle)
+                         + float(sensors.speed_x) + float(sensors.speed_y))
+
+
+FALLBACK_ACCEL = -0.3
+"""The command [-] a controller on this layer applies when its inputs are unusable: brake gently, steer 0."""
+
+
 def ego_state(sensors: TorcsSensors, track: Track) -> EgoState:
     """The ego's track-frame state from its sensors (``track_s_m``, ``track_pos``, ``angle``, speeds)."""
     e = float(sensors.track_pos) * 0.5 * track.width
@@ -207,6 +217,8 @@ def obstacles(sensors: TorcsSensors, track: Track, ego: EgoState) -> list[Obstac
     vel = sensors.nearby_velocity or ((0.0, 0.0),) * len(sensors.nearby)
     out = []
     for (bx, by, gap), (rvx, rvy) in zip(sensors.nearby, vel, strict=False):
+        if not math.isfinite(bx + by + gap + rvx + rvy):
+            continue  # a broken reading is no vehicle (the caller flags invalid input)
         px, py = x0 + bx * c - by * s, y0 + bx * s + by * c
         along = bx * math.cos(ego.psi) - by * math.sin(ego.psi)
         p = track.project(px, py, 0.0, s_hint=(ego.s + along) % track.length)

@@ -196,3 +196,25 @@ def test_the_speed_profile_keeps_path_tracking_on_a_users_tight_net() -> None:
         s = run_episode("user_tight_corners", ctrl, seed=0, duration_s=60.0).summary
         assert s["offroad_events"] == 0 and s["collisions"] == 0, (ctrl, s["offroad_events"])
         assert s["laps"] > 1.0, (ctrl, s["laps"])
+
+
+@pytest.mark.parametrize("ctrl", ["fusion_safe", "fusion_profile", "tracking_profile", "idm_stanley"])
+@pytest.mark.parametrize("bad", ["track_s_m", "track_pos", "angle", "speed_x", "nearby"])
+def test_new_controllers_give_finite_commands_and_flag_broken_inputs(ctrl: str, bad: str) -> None:
+    from agents.registry import make_controller
+    from cosim.runner import controller_context
+    from cosim.scenario import load_scenario
+    from cosim.sensors import TorcsSensors, empty_opponents
+
+    c = make_controller(ctrl, controller_context(load_scenario("ext_slow_lead")))
+    c.reset(0)
+    good = dict(angle=0.01, track_pos=0.1, track=np.full(19, 20.0), opponents=empty_opponents(), speed_x=60.0,
+                speed_y=0.0, speed_z=0.0, rpm=3000.0, wheel_spin_vel=np.full(4, 50.0), gear=3, track_s_m=100.0,
+                nearby=((20.0, 0.0, 15.5),), nearby_velocity=((-3.0, 0.0),))
+    ok = c.act(TorcsSensors(**good))  # type: ignore[arg-type]
+    assert math.isfinite(ok.steer) and math.isfinite(ok.accel) and ok.components["invalid_input"] == 0.0
+    broken = dict(good, **({"nearby": ((float("nan"), 0.0, 15.5),)} if bad == "nearby" else {bad: float("nan")}))
+    cmd = c.act(TorcsSensors(**broken))  # type: ignore[arg-type]
+    assert math.isfinite(cmd.steer) and math.isfinite(cmd.accel) and -1.0 <= cmd.accel <= 1.0
+    if bad != "nearby":  # a broken neighbour row is dropped; a broken own reading is flagged
+        assert cmd.components["invalid_input"] == 1.0
