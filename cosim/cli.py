@@ -59,14 +59,16 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    from cosim.scenario import ego_vclass, traffic_vclass
     from cosim.variation import check_file
 
     for name in args.scenarios:
         scn, track, n_varied = check_file(name)  # the nominal scenario and every range's extremes
         varied = f", {n_varied} varied fields checked over their ranges" if n_varied else ""
-        print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {track.lanes} lanes{varied})")
-        from cosim.scenario import ego_vclass, traffic_vclass
-
+        lanes = sorted({piece.lanes for piece in track.pieces if not piece.internal})
+        lane_text = f"{track.lanes} lanes" if len(lanes) == 1 else f"{lanes[0]}-{lanes[-1]} lanes"
+        print(f"ok: {scn.name} (track {track.name}, {track.length:.0f} m, {lane_text}, "
+              f"vehicle class {ego_vclass(scn, track)}{varied})")
         for who, vc in (("ego", ego_vclass(scn, track)), ("traffic", traffic_vclass(scn, track))):
             banned = track.lanes_forbidding(vc)
             if banned:
