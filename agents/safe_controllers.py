@@ -211,7 +211,7 @@ class ProfileTracking(PathTrackingController):
         if not sensors_usable(sensors):
             return Command(0.0, FALLBACK_ACCEL, {"invalid_input": 1.0})
         if point is None:
-            e = float(sensors.track_pos) * 0.5 * self.profile.track.width
+            e = float(sensors.track_pos) * 0.5 * self.profile.track.width_at(float(sensors.track_s_m))
             point = self.profile.at(float(sensors.track_s_m), e, max(float(sensors.speed_x) / MPS_TO_KMH, 0.0))
         self.params = replace(self.params, target_speed_kmh=point.v_allowed * MPS_TO_KMH)
         cmd = super().act(sensors)
@@ -314,7 +314,7 @@ class SafeFusionController:
     def _steer_box(self, ego: EgoState, obs: list[Obstacle]) -> tuple[float, float]:
         p, veh, tr = self.params, self.vehicle, self.track
         t = p.lat_horizon_s
-        edge = 0.5 * tr.width - 0.5 * veh.width - p.road_margin_m
+        edge = 0.5 * tr.width_at(ego.s) - 0.5 * veh.width - p.road_margin_m
 
         def steer_to(e_target: float) -> float:
             return steer_for_offset(e_target, ego.e, ego.psi, ego.speed, ego.kappa, t, veh.wheelbase, veh.max_steer)
@@ -361,7 +361,7 @@ class SafeFusionController:
         alpha, beta, lam = adaptive_weights(p.alpha, p.beta, p.lam, danger, p.beta_max)
         # (4) the paper's three terms
         # in another lane than the axis, the policy and path tracking both see the offset from that lane
-        rel = sensors if e_ref == 0.0 else replace(sensors, track_pos=(ego.e - e_ref) / (0.5 * tr.width))
+        rel = sensors if e_ref == 0.0 else replace(sensors, track_pos=(ego.e - e_ref) / (0.5 * tr.width_at(ego.s)))
         lc = self.policy.act(rel).components
         f = apf_paper(sensors.opponents, PAPER_APF)
         pc = self.tracking.act(rel, point).components

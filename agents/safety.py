@@ -197,7 +197,7 @@ FALLBACK_ACCEL = -0.3
 
 def ego_state(sensors: TorcsSensors, track: Track) -> EgoState:
     """The ego's track-frame state from its sensors (``track_s_m``, ``track_pos``, ``angle``, speeds)."""
-    e = float(sensors.track_pos) * 0.5 * track.width
+    e = float(sensors.track_pos) * 0.5 * track.width_at(float(sensors.track_s_m))  # trackPos is local
     psi = -float(sensors.angle)
     vx, vy = float(sensors.speed_x) * KMH_TO_MPS, float(sensors.speed_y) * KMH_TO_MPS
     c, s = math.cos(psi), math.sin(psi)
