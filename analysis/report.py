@@ -204,7 +204,11 @@ def safety_section(res: Results, d: Path) -> list[str]:
     for ctrl, g in s.groupby("controller", sort=False):
         impacts: list[float] = []
         for r in g.itertuples():
-            path = run_path(d, str(r.scenario), str(ctrl), int(r.seed)) / "collisions.parquet"
+            try:
+                path = run_path(d, str(r.scenario), str(ctrl), int(r.seed), summary=res.summary,
+                                scenario_file=getattr(r, "scenario_file", None)) / "collisions.parquet"
+            except (ValueError, KeyError, FileNotFoundError):
+                continue
             if path.is_file():
                 impacts += pd.read_parquet(path)["rel_speed_mps"].astype(float).tolist()
         ttc = pd.to_numeric(g["min_ttc_s"], errors="coerce")
