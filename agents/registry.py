@@ -31,6 +31,7 @@ from agents.base import Command, Controller, Requirements
 from cosim.sensors import TorcsSensors
 
 if TYPE_CHECKING:
+    from cosim.dynamics import VehicleParams
     from cosim.geometry import Track
 
 ENTRY_POINT_GROUP = "cosim.controllers"
@@ -48,6 +49,8 @@ class ControllerContext:
     step_length_s: float
     policy_path: str | None = None
     track: Track | None = None
+    vehicle: VehicleParams | None = None
+    """The ego's vehicle parameters (friction ``mu``, size); None = the defaults."""
 
 
 Factory = Callable[[ControllerContext], Controller]
@@ -213,7 +216,7 @@ def _sumo(ctx: ControllerContext) -> Controller:
 
 def _load_builtin() -> None:
     # the built-in controllers register themselves on import
-    from agents import controllers  # noqa: F401
+    from agents import controllers, idm_stanley, safe_controllers  # noqa: F401
 
 
 __all__ = ["ControllerContext", "ControllerSource", "UnknownController", "controller_names", "controller_source",
