@@ -84,9 +84,10 @@ def test_a_controller_registered_outside_the_package_runs_in_batch_workers_and_o
     jobs = make_jobs([SCN], ["test_cautious_tracking", "tracking"], [0, 1], duration_s=DUR)
     local = run_batch(jobs, tmp_path / "local", workers=2, progress=False, timeout_s=300)
     assert set(local["status"]) == {"ok"}, local[["controller", "status", "error"]]
-    trace = pd.read_parquet(tmp_path / "local" / "runs" / f"{SCN}__test_cautious_tracking__s0" / "trace.parquet")
+    res = load(tmp_path / "local")  # run folders are named by run id (name + content hash)
+    trace = res.trace(SCN, "test_cautious_tracking", 0)
     assert trace["accel"].max() <= CAP and trace["capped"].max() == 1.0  # its own term, in the trace
-    plain = pd.read_parquet(tmp_path / "local" / "runs" / f"{SCN}__tracking__s0" / "trace.parquet")
+    plain = res.trace(SCN, "tracking", 0)
     assert plain["accel"].max() > CAP  # so the cap did something
 
     pytest.importorskip("ray")
@@ -112,7 +113,7 @@ def test_readme_safety_filter_runs_in_a_cosim_batch(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr[-2000:]
     summary = pd.read_parquet(out / "summary.parquet")
     assert set(summary["status"]) == {"ok"} and len(summary) == 2, summary[["controller", "status", "error"]]
-    trace = pd.read_parquet(out / "runs" / "ext_slow_lead__safety_filter:SafetyFilter__s0" / "trace.parquet")
+    trace = load(out).trace("ext_slow_lead", "safety_filter:SafetyFilter", 0)
     assert "filter_brake" in trace and "delta_l" in trace  # the filter's term and the fusion's terms
 
 
