@@ -44,7 +44,7 @@ FOCUS_ANGLES_DEG: tuple[float, ...] = (-2, -1, 0, 1, 2)
 SENSOR_RANGE_M = 200.0
 N_SECTORS = 36
 SECTOR_DEG = 10.0
-NEARBY_RANGE_M = 50.0  # gap within which TorcsSensors.nearby lists a vehicle [m]
+NEARBY_RANGE_M = 150.0  # gap within which TorcsSensors.nearby lists a vehicle [m] (a stopping distance at 30 m/s)
 
 
 @dataclass(frozen=True, slots=True)
