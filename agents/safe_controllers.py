@@ -25,8 +25,8 @@ from typing import Any
 from agents.apf import PAPER_APF, apf_paper
 from agents.base import Command, Controller
 from agents.controllers import MPS_TO_KMH, load_policy
-from agents.ddpg import DDPGController
 from agents.fusion import FusionWeights, fuse
+from agents.inference import DDPGController  # torch-free
 from agents.registry import ControllerContext, register
 from agents.safety import (
     FALLBACK_ACCEL,
