@@ -55,7 +55,7 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
 
     for path in sorted(SCENARIO_DIR.glob("*.toml")):
         scn = load_scenario(path)
-        print(f"{scn.name:34s} {scn.track:11s} {scn.duration_s:6.0f} s  {scn.description}")
+        print(f"{scn.name:34s} {str(scn.track):11s} {scn.duration_s:6.0f} s  {scn.description}")
     return 0
 
 
@@ -101,6 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_train_command(sub)
     from cosim.batch import add_batch_commands
     add_batch_commands(sub)
+    from cosim.trackgen import add_tracks_command
+    add_tracks_command(sub)
     # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
     return parser
 

@@ -17,6 +17,8 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal, cast
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from cosim.trackgen import GeneratedTrack
+
 if TYPE_CHECKING:
     from pydantic_core import ErrorDetails
 
@@ -163,7 +165,10 @@ class Scenario(_Frozen):
 
     name: str = Field(description="scenario name (default: the file stem)")
     description: str = Field(default="", description="one line: what this scenario tests")
-    track: str = Field(description="bundled track name or a path to a SUMO .net.xml")
+    track: str | GeneratedTrack = Field(
+        description="bundled track name, a path to a SUMO .net.xml, or { generated = { seed = 7, ... } } "
+        "(cosim.trackgen.TrackGenSpec)"
+    )
     loop_edges: list[str] | None = Field(default=None, description="ordered loop edges for a user net; None = find it")
     duration_s: PosFloat = Field(default=60.0, description="episode time limit [s]")
     step_length_s: Annotated[float, Field(gt=0, le=1.0, allow_inf_nan=False)] = Field(
@@ -179,6 +184,18 @@ class Scenario(_Frozen):
         default_factory=dict, description="controller name -> the bounds the regression suite asserts"
     )
     source: str = Field(default="", description="file the scenario was read from (set by the loader)")
+
+    @field_validator("track", mode="before")
+    @classmethod
+    def _generated_track(cls, v: object) -> object:
+        """A table is a generated track: report its own field (e.g. ``generated.min_radius_m``), not the union's."""
+        if not isinstance(v, dict):
+            return v
+        try:
+            return GeneratedTrack.model_validate(v)
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            raise ValueError(f"{_loc(err)}: {_reason(err)}") from None
 
     @field_validator("duration_s")
     @classmethod

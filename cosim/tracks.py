@@ -17,6 +17,7 @@ from pathlib import Path
 import sumolib
 
 from cosim.geometry import Track, mean_axis
+from cosim.trackgen import GeneratedTrack
 
 TRACKS_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "tracks"
 NETCONVERT_OPTIONS: tuple[str, ...] = (
@@ -235,11 +236,16 @@ def _load(net_file: str, edges: tuple[str, ...] | None, mtime_ns: int, name: str
     return _track_from_net(net, path, loop, name)
 
 
-def load_track(name_or_net_path: str | Path, edges: list[str] | None = None) -> Track:
-    """Load a bundled track by name (building its net if needed) or a user net by a path ending in .net.xml.
+def load_track(name_or_net_path: str | Path | GeneratedTrack, edges: list[str] | None = None) -> Track:
+    """Load a bundled track by name (building its net if needed), a user net by a path ending in .net.xml,
+    or a generated track (:class:`cosim.trackgen.GeneratedTrack`, generated and built once, then cached).
 
     ``edges`` is the loop in driving order; None finds the longest closed loop automatically.
     """
+    if isinstance(name_or_net_path, GeneratedTrack):
+        from cosim.trackgen import build
+
+        name_or_net_path = build(name_or_net_path.generated)
     text = str(name_or_net_path)
     if text.endswith(".net.xml"):
         path = Path(text).resolve()
