@@ -5,6 +5,8 @@
 * ``apf_tracking``: the two safety controllers without the policy (beta = lambda = 0.5);
 * ``tracking``: path tracking alone (delta_p, tau_p);
 * ``fusion_exact``: the fusion with the exact-geometry APF instead of the paper's sector sums;
+* ``ddpg_multitrack`` / ``fusion_multitrack``: ``ddpg`` / ``fusion`` with the policy trained across
+  generated tracks (``ddpg_multitrack.pt``); any of them takes ``--policy NAME`` (e.g. ``multitrack``);
 * ``sumo``: SUMO's own driver models (registered in :mod:`agents.registry`).
 """
 
@@ -27,11 +29,26 @@ from cosim.sensors import TorcsSensors
 MPS_TO_KMH = 3.6
 POLICY_DIR = Path(__file__).resolve().parent / "policies"
 DEFAULT_POLICY = POLICY_DIR / "ddpg_oval.pt"
+MULTITRACK_POLICY = POLICY_DIR / "ddpg_multitrack.pt"
+
+
+def policy_file(name_or_path: str | Path | None) -> Path:
+    """A checkpoint path, or a shipped policy by name: ``multitrack`` or ``ddpg_multitrack`` ->
+    ``agents/policies/ddpg_multitrack.pt`` (None: the paper's ``ddpg_oval.pt``)."""
+    if not name_or_path:
+        return DEFAULT_POLICY
+    text = str(name_or_path)
+    if "/" not in text and "\\" not in text and not text.endswith(".pt"):
+        stem = text if text.startswith("ddpg_") else f"ddpg_{text}"
+        if (POLICY_DIR / f"{stem}.pt").is_file() or not Path(text).exists():
+            return POLICY_DIR / f"{stem}.pt"
+    return Path(text)
 
 
 def load_policy(path: str | Path | None = None) -> DDPGController:
-    """The DDPG controller of a checkpoint (default: the shipped policy), its observation built to match."""
-    path = Path(path) if path else DEFAULT_POLICY
+    """The DDPG controller of a checkpoint or a shipped policy's name (default: the paper's policy,
+    ``ddpg_oval.pt``), its observation built to match."""
+    path = policy_file(path)
     if not path.exists():
         raise CheckpointError(f"{path}: no such checkpoint (train one with `cosim train`, or pass --policy)")
     if path.is_dir():
@@ -142,6 +159,17 @@ def make_fusion_exact(ctx: ControllerContext) -> Controller:
 @register("ddpg", "the shipped DDPG policy alone")
 def make_ddpg(ctx: ControllerContext) -> Controller:
     return load_policy(ctx.policy_path)
+
+
+@register("ddpg_multitrack", "the DDPG policy trained across generated tracks (ddpg_multitrack.pt) alone")
+def make_ddpg_multitrack(ctx: ControllerContext) -> Controller:
+    return load_policy(ctx.policy_path or MULTITRACK_POLICY)
+
+
+@register("fusion_multitrack", "the paper's fusion with the multi-track policy (ddpg_multitrack.pt)")
+def make_fusion_multitrack(ctx: ControllerContext) -> Controller:
+    return FusionController("fusion_multitrack", load_policy(ctx.policy_path or MULTITRACK_POLICY),
+                            tracking_for(ctx), PAPER_WEIGHTS)
 
 
 @register("apf_tracking", "APF + path tracking without the policy (beta = lambda = 0.5)")

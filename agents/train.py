@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import json
 import math
 import os
@@ -50,7 +51,7 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypedDict
+from typing import Any, TypedDict, cast
 
 import numpy as np
 import pandas as pd
@@ -65,9 +66,14 @@ from agents.ddpg import (
     save_checkpoint,
     set_num_threads,
 )
+from agents.track_sets import TrackSampler, parse_track_set
 from cosim import __version__ as COSIM_VERSION
-from cosim.env import LoopTrackEnv
+from cosim.dynamics import VehicleParams
+from cosim.env import REWARD_SCALE_KMH, LoopTrackEnv
 from cosim.observation import normalisation, observation_layout
+from cosim.scenario import Scenario, ScenarioError, load_scenario
+from cosim.trackgen import GeneratedTrack, friction_lap_speed
+from cosim.tracks import load_track
 
 LOG_NAME = "log.parquet"
 CKPT_NAME = "checkpoint.pt"
@@ -126,6 +132,28 @@ class TrainConfig:
     """Show a tqdm progress bar."""
     ddpg: dict[str, Any] = dataclasses.field(default_factory=dict)
     """Overrides of :class:`agents.ddpg.DDPGConfig` (empty = the paper's hyperparameters)."""
+    # -- training across tracks (agents.track_sets); all empty = the single track above
+    tracks: str = ""
+    """Training set, e.g. ``gen:0-499,oval_empty``: each episode draws one of them (empty = ``track`` alone)."""
+    heldout: str = ""
+    """Held-out set evaluated every ``eval_every`` steps, e.g. ``gen:100000-100019`` (empty = none)."""
+    eval_train_tracks: int = 5
+    """With a training set: also evaluate on its first this many tracks (the completion rate beside the
+    held-out one)."""
+    family: dict[str, Any] = dataclasses.field(default_factory=dict)
+    """Overrides of the generated-track family (:data:`cosim.trackgen.FAMILY_DEFAULT`) for ``gen:`` items."""
+    eval_laps: float = 0.0
+    """Stop a greedy evaluation after this many laps (0 = drive the evaluation's whole duration)."""
+    max_wall_s: float = 0.0
+    """Stop training (at an episode's end) once this much wall time has passed, evaluations included
+    (0 = no limit; ``steps`` still bounds the run)."""
+    # -- reward shaping (deviation; all 0 = the paper's reward speedX*cos(angle)/150)
+    side_weight: float = 0.0
+    """Subtract ``side_weight * speedX*|sin(angle)|/150`` (speed across the track axis)."""
+    track_pos_weight: float = 0.0
+    """Subtract ``track_pos_weight * speedX*|trackPos|/150`` (speed while off the axis)."""
+    terminal_penalty: float = 0.0
+    """Subtract this once when an episode ends off the road or facing backwards."""
 
     def __post_init__(self) -> None:
         if self.steps < 0:
@@ -133,6 +161,8 @@ class TrainConfig:
         if self.updates_per_step < 0:
             raise ValueError(f"TrainConfig.updates_per_step must be >= 0, got {self.updates_per_step}")
         DDPGConfig.from_dict(self.ddpg)  # fails early on unknown keys
+        if self.eval_laps < 0:
+            raise ValueError(f"TrainConfig.eval_laps must be >= 0, got {self.eval_laps}")
 
     def ddpg_config(self) -> DDPGConfig:
         d = {"seed": self.seed, "learning_starts": self.learning_starts, **self.ddpg}
@@ -199,11 +229,13 @@ def _episode_seed(seed: int, episode: int) -> int:
     return (int(seed) * 1_000_003 + int(episode) * 7_919 + 17) % (2**31 - 1)
 
 
-def evaluate(learner_or_policy: Any, track: str, seed: int = 0, duration_s: float = 0.0) -> dict[str, Any]:
+def evaluate(learner_or_policy: Any, track: str | Scenario, seed: int = 0, duration_s: float = 0.0,
+             max_laps: float = 0.0) -> dict[str, Any]:
     """One greedy episode (no noise) from the scenario's start: return, laps, clean lap, mean speed.
 
     ``clean_lap``: at least one lap was completed before the car first left the road (an off-road ends the
-    episode, so ``laps >= 1`` at the end means the first lap was clean).
+    episode, so ``laps >= 1`` at the end means the first lap was clean). ``max_laps`` > 0 ends the episode
+    once that many laps are done (``eval_termination`` "laps").
     """
     env = LoopTrackEnv(track, random_start=False)
     if duration_s > 0:
@@ -220,6 +252,9 @@ def evaluate(learner_or_policy: Any, track: str, seed: int = 0, duration_s: floa
             if terminated or truncated:
                 term = info["termination"] if terminated else "time_limit"
                 break
+            if max_laps > 0 and info["laps"] >= max_laps:
+                term = "laps"
+                break
     finally:
         env.close()
     laps = float(info["laps"])
@@ -231,6 +266,102 @@ def evaluate(learner_or_policy: Any, track: str, seed: int = 0, duration_s: floa
 def _eval_score(e: dict[str, Any]) -> tuple[float, float]:
     """Order evaluations: clean laps first (whole laps before any off-road), then return."""
     return (math.floor(e["eval_laps"]), e["eval_return"])
+
+
+# --------------------------------------------------------------------------------------------- across tracks
+def shaped_reward(cfg: TrainConfig, reward: float, info: dict[str, Any], terminated: bool) -> float:
+    """The paper's reward ``speedX*cos(angle)/150`` less the shaping terms of ``cfg`` (all 0: unchanged).
+
+    ``r = v cos(angle) - side_weight v |sin(angle)| - track_pos_weight v |trackPos|`` (v = speedX in km/h,
+    over 150), minus ``terminal_penalty`` when the episode ends off the road or facing backwards.
+    """
+    if not (cfg.side_weight or cfg.track_pos_weight or cfg.terminal_penalty):
+        return reward
+    v = float(info["speedX"]) / REWARD_SCALE_KMH
+    r = reward - cfg.side_weight * v * abs(math.sin(float(info["angle"])))
+    r -= cfg.track_pos_weight * v * abs(float(info["trackPos"]))
+    if terminated and ("offroad" in info["termination"] or "backwards" in info["termination"]):
+        r -= cfg.terminal_penalty
+    return r
+
+
+@dataclass
+class TrackSets:
+    """The training set (one scenario drawn per episode), and what is evaluated during training."""
+
+    train: list[Scenario]
+    heldout: list[Scenario]
+    sampler: TrackSampler
+    multi: bool  # a set rather than the single ``cfg.track``
+
+    @classmethod
+    def from_config(cls, cfg: TrainConfig) -> TrackSets:
+        family = dict(cfg.family) or None
+        if cfg.tracks:
+            train = parse_track_set(cfg.tracks, family=family, source="--tracks", training=True)
+        else:
+            train = [load_scenario(cfg.track)]
+        heldout = parse_track_set(cfg.heldout, family=family, source="--heldout") if cfg.heldout else []
+        clash = {str(s.track) for s in train} & {str(s.track) for s in heldout}
+        if clash:
+            raise ScenarioError("--heldout", "heldout", f"tracks also in the training set: {sorted(clash)[:3]}")
+        return cls(train, heldout, TrackSampler(train, cfg.seed), bool(cfg.tracks or cfg.heldout))
+
+    def eval_sets(self, cfg: TrainConfig) -> dict[str, list[Scenario]]:
+        """Name -> scenarios evaluated every ``eval_every`` steps: some training tracks and the held-out set."""
+        sets = {"train": self.train[: max(cfg.eval_train_tracks, 1)]}
+        if self.heldout:
+            sets["heldout"] = self.heldout
+        return sets
+
+
+def _friction_speed(scn: Scenario) -> float:
+    """Friction-limited lap speed [m/s] of a scenario's track for its ego (:func:`cosim.trackgen.friction_lap_speed`)."""
+    return _friction_speed_cached(scn.track, tuple(scn.loop_edges or ()), tuple(sorted(scn.ego.vehicle.items())))
+
+
+@functools.lru_cache(maxsize=4096)
+def _friction_speed_cached(track: str | GeneratedTrack, edges: tuple[str, ...],
+                           vehicle: tuple[tuple[str, float], ...]) -> float:
+    params = VehicleParams(**cast("dict[str, Any]", dict(vehicle)))
+    return friction_lap_speed(load_track(track, list(edges) or None), params)
+
+
+def _eval_duration(cfg: TrainConfig, scn: Scenario) -> float:
+    """Evaluation episode length [s]: ``eval_duration_s``, or with ``eval_laps`` enough for that many laps
+    at 6 m/s (slower counts as not completing), at most the scenario's duration."""
+    if cfg.eval_duration_s > 0:
+        return cfg.eval_duration_s
+    if cfg.eval_laps > 0:
+        lap = load_track(scn.track, scn.loop_edges).length
+        return min(scn.duration_s, 10.0 + cfg.eval_laps * lap / 6.0)
+    return scn.duration_s
+
+
+def evaluate_set(policy: Any, cfg: TrainConfig, scenarios: list[Scenario], set_name: str,
+                 seed: int) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """Greedy episodes on each scenario of a set: per-track rows and the set's aggregate.
+
+    Aggregate: ``completion`` (share of tracks with a clean lap), ``speed_mean_mps``, ``speed_share``
+    (mean over tracks of mean speed / the track's friction-limited lap speed), ``offroad`` (share).
+    """
+    rows = []
+    for scn in scenarios:
+        e = evaluate(policy, scn, seed=seed, duration_s=_eval_duration(cfg, scn), max_laps=cfg.eval_laps)
+        vf = _friction_speed(scn)
+        rows.append({**e, "set": set_name, "track": scn.name, "friction_speed_mps": vf,
+                     "speed_share": e["eval_speed_mean_mps"] / vf})
+    df = pd.DataFrame(rows)
+    agg = {"set": set_name, "n_tracks": len(rows), "completion": float(df["clean_lap"].mean()),
+           "speed_mean_mps": float(df["eval_speed_mean_mps"].mean()), "speed_share": float(df["speed_share"].mean()),
+           "offroad_share": float(df["eval_offroad"].mean()), "laps_mean": float(df["eval_laps"].mean())}
+    return rows, agg
+
+
+def _set_score(e: dict[str, Any]) -> tuple[float, float]:
+    """Order evaluations across tracks: held-out (else training) completion rate, then speed share."""
+    key = "heldout" if "heldout_completion" in e else "train"
+    return (e[f"{key}_completion"], e[f"{key}_speed_share"])
 
 
 # --------------------------------------------------------------------------------------------- exploration
@@ -285,7 +416,7 @@ class _Window(TypedDict):
 def _metadata(cfg: TrainConfig, learner: DDPG, step: int, extra: dict[str, Any]) -> CheckpointMetadata:
     return CheckpointMetadata(
         obs_layout=observation_layout(), obs_normalisation=normalisation(),
-        hyperparameters=learner.config.to_dict(), training_track=cfg.track, seed=cfg.seed, steps=step,
+        hyperparameters=learner.config.to_dict(), training_track=cfg.tracks or cfg.track, seed=cfg.seed, steps=step,
         code_version=code_version(), extra={"train_config": cfg.to_dict(), **extra},
     )
 
@@ -330,9 +461,26 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
     learner.buffer.rng = np.random.default_rng(np.random.SeedSequence([*seg_seed, 3]))
     explore = Exploration(cfg, learner.config, rng)
 
-    env = LoopTrackEnv(cfg.track, random_start=cfg.random_start, reuse_sumo=cfg.reuse_sumo)
-    if cfg.episode_s > 0:
-        env.scenario = env.scenario.with_overrides(duration_s=min(cfg.episode_s, env.scenario.duration_s))
+    sets = TrackSets.from_config(cfg)
+
+    def open_env(scn: Scenario) -> LoopTrackEnv:
+        """The training env on one scenario (episodes cut at ``episode_s``)."""
+        e = LoopTrackEnv(scn, random_start=cfg.random_start, reuse_sumo=cfg.reuse_sumo)
+        if cfg.episode_s > 0:
+            e.scenario = e.scenario.with_overrides(duration_s=min(cfg.episode_s, e.scenario.duration_s))
+        return e
+
+    env_track = sets.train[0].name
+    env = open_env(sets.train[0])
+
+    def env_for(episode: int) -> LoopTrackEnv:
+        """The env of an episode's drawn track: the running one when the track is the same."""
+        nonlocal env, env_track
+        scn = sets.sampler.draw(episode)
+        if scn.name != env_track:
+            env.close()
+            env, env_track = open_env(scn), scn.name
+        return env
 
     t_start = time.perf_counter()
     t_env = t_learn = 0.0
@@ -356,6 +504,9 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
         _write_parquet_atomic(pd.DataFrame(rows), log_path)
 
     def run_eval() -> None:
+        if sets.multi:
+            run_set_eval()
+            return
         nonlocal first_clean, best_eval, last_eval
         e = evaluate(learner, cfg.track, seed=cfg.seed, duration_s=cfg.eval_duration_s)
         w = wall()
@@ -367,16 +518,37 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
             best_eval = {**e, "step": step, "wall_s": w}
             save_checkpoint(best_path, learner, _metadata(cfg, learner, step, extra()))
 
+    def run_set_eval() -> None:
+        """Across tracks: evaluate on training tracks and the held-out set; best = held-out completion."""
+        nonlocal first_clean, best_eval, last_eval
+        e: dict[str, Any] = {}
+        for name, scns in sets.eval_sets(cfg).items():
+            per_track, agg = evaluate_set(learner, cfg, scns, name, cfg.seed)
+            w = wall()
+            rows.extend({"kind": "eval", "step": step, "wall_s": w, "updates": learner.updates, **r}
+                        for r in per_track)
+            rows.append({"kind": "eval_set", "step": step, "wall_s": w, "updates": learner.updates, **agg})
+            e.update({f"{name}_{k}": v for k, v in agg.items() if k != "set"})
+        w = wall()
+        key = "heldout" if sets.heldout else "train"
+        if first_clean is None and e[f"{key}_completion"] >= 0.9:
+            first_clean = (w, step)
+        last_eval = {**e, "step": step, "wall_s": w}
+        if not best_eval or _set_score(e) > _set_score(best_eval):
+            best_eval = last_eval
+            save_checkpoint(best_path, learner, _metadata(cfg, learner, step, extra()))
+
     bar = tqdm(total=cfg.steps, initial=min(step, cfg.steps), disable=not cfg.progress, unit="step",
                dynamic_ncols=True, mininterval=2.0)
     t0 = time.perf_counter()
-    obs, _info = env.reset(seed=_episode_seed(cfg.seed, episode))
+    obs, _info = env_for(episode).reset(seed=_episode_seed(cfg.seed, episode))
     explore.reset()
     t_env += time.perf_counter() - t0
     ep_ret, ep_len, ep_t0 = 0.0, 0, wall()
     eval_due = False
+    out_of_time = False
     try:
-        while step < cfg.steps:
+        while step < cfg.steps and not out_of_time:
             # act
             if step < cfg.random_steps:
                 action = np.clip(explore.sample(0), -1.0, 1.0)
@@ -385,6 +557,7 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
             # environment
             t0 = time.perf_counter()
             next_obs, reward, terminated, truncated, info = env.step(action)
+            reward = shaped_reward(cfg, reward, info, terminated)
             dt = time.perf_counter() - t0
             t_env += dt
             win["env"] += dt
@@ -413,17 +586,20 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
             # episode end (libsumo runs one simulation per process: evaluations wait for an episode's end)
             if terminated or truncated:
                 rows.append({"kind": "episode", "step": step, "wall_s": wall(), "updates": learner.updates,
-                             "episode": episode, "return": ep_ret, "length": ep_len, "laps": float(info["laps"]),
+                             "episode": episode, "track": env_track, "return": ep_ret, "length": ep_len, "laps": float(info["laps"]),
                              "progress_m": float(info["progress_m"]),
                              "termination": info["termination"] if terminated else "time_limit",
                              "offroad": bool(info["offroad"]), "episode_wall_s": wall() - ep_t0})
                 episode += 1
+                out_of_time = cfg.max_wall_s > 0 and wall() >= cfg.max_wall_s
+                if out_of_time:
+                    break
                 if eval_due:
                     env.close()
                     run_eval()
                     eval_due = False
                 t0 = time.perf_counter()
-                obs, _info = env.reset(seed=_episode_seed(cfg.seed, episode))
+                obs, _info = env_for(episode).reset(seed=_episode_seed(cfg.seed, episode))
                 explore.reset()
                 dt = time.perf_counter() - t0
                 t_env += dt
@@ -481,6 +657,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         eps_start=args.eps_start, eps_end=args.eps_end, eps_decay_steps=args.eps_decay_steps,
         eval_every=args.eval_every, log_every=args.log_every, checkpoint_every=args.checkpoint_every,
         num_threads=args.num_threads, reuse_sumo=not args.slow_reset, progress=not args.no_progress, ddpg=ddpg_over,
+        **_multitrack_args(args),
     )
     res = train(cfg, Path(args.out), resume=Path(args.resume) if args.resume else None)
     fc = f"{res.first_clean_lap_wall_s:.0f} s (step {res.first_clean_lap_step})" if res.first_clean_lap_wall_s \
@@ -491,6 +668,33 @@ def cmd_train(args: argparse.Namespace) -> int:
     print(f"best eval: {res.best_eval}")
     print(f"wrote {res.checkpoint}, {res.best_checkpoint}, {res.log_path}")
     return 0
+
+
+def _multitrack_args(args: argparse.Namespace) -> dict[str, Any]:
+    """The TrainConfig fields of training across tracks and of reward shaping, from the CLI."""
+    family = json.loads(args.family) if args.family else {}
+    if not isinstance(family, dict):
+        raise ScenarioError("--family", "family", f"expected a JSON object (got {args.family!r})")
+    return {"tracks": args.tracks, "heldout": args.heldout, "eval_train_tracks": args.eval_train_tracks,
+            "family": {k: tuple(v) if isinstance(v, list) else v for k, v in family.items()},
+            "eval_laps": args.eval_laps, "max_wall_s": args.max_wall_s, "side_weight": args.side_weight,
+            "track_pos_weight": args.track_pos_weight, "terminal_penalty": args.terminal_penalty}
+
+
+def _add_multitrack_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
+    g = p.add_argument_group("training across tracks and reward shaping")
+    g.add_argument("--tracks", default=d.tracks,
+                   help="training set drawn per episode, e.g. gen:0-499,oval_empty (see agents.track_sets)")
+    g.add_argument("--heldout", default=d.heldout, help="held-out set evaluated during training, e.g. gen:100000-100019")
+    g.add_argument("--eval-train-tracks", type=int, default=d.eval_train_tracks,
+                   help="training tracks evaluated beside the held-out set (default %(default)s)")
+    g.add_argument("--family", default="", help='generated-track family overrides, JSON, e.g. \'{"min_radius_m": [10, 20]}\'')
+    g.add_argument("--eval-laps", type=float, default=d.eval_laps, help="stop evaluations after this many laps")
+    g.add_argument("--max-wall-s", type=float, default=d.max_wall_s,
+                   help="stop training after this much wall time [s], evaluations included (0 = no limit)")
+    g.add_argument("--side-weight", type=float, default=d.side_weight)
+    g.add_argument("--track-pos-weight", type=float, default=d.track_pos_weight)
+    g.add_argument("--terminal-penalty", type=float, default=d.terminal_penalty)
 
 
 def add_train_command(sub: argparse._SubParsersAction) -> None:
@@ -519,4 +723,5 @@ def add_train_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--slow-reset", action="store_true", help="restart SUMO at every episode")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--ddpg", default="", help='JSON overrides of DDPGConfig, e.g. \'{"batch_size": 64}\'')
+    _add_multitrack_options(p, d)
     p.set_defaults(func=cmd_train)
