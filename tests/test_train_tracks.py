@@ -9,7 +9,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from agents.ddpg import DDPG, load_checkpoint
+from agents.ddpg import load_checkpoint
 from agents.track_sets import HELDOUT_SEED0, UNSEEN_COUNT, UNSEEN_SEED0, TrackSampler, parse_track_set
 from agents.train import TrackSets, TrainConfig, evaluate_set, shaped_reward, train
 from cosim.scenario import ScenarioError
@@ -90,25 +90,62 @@ def test_training_draws_tracks_as_stated(tmp_path: Path) -> None:
         TrackSets.from_config(TrainConfig(tracks="gen:0-3", heldout="gen:2"))
 
 
-EASY = {"length_m": (500.0, 650.0), "corners": (4, 5), "min_radius_m": (45.0, 60.0), "max_radius_m": (70.0, 90.0),
-        "min_straight_m": (20.0, 40.0), "right_turn_share": 0.0, "lanes": 3, "lane_width_m": 3.5, "speed_mps": 25.0}
+def test_expert_laps_unseen_track_near_the_friction_limit() -> None:
+    """The privileged expert that teaches the multi-track policy: a clean lap of a held-out track at >= 75 %
+    of its friction-limited lap speed."""
+    from agents.imitation import Expert, expert_action
+    from cosim.dynamics import VehicleParams
+    from cosim.env import LoopTrackEnv
+
+    scn = parse_track_set(f"gen:{HELDOUT_SEED0 + 1}")[0]
+    env = LoopTrackEnv(scn)
+    try:
+        env.reset(seed=0)
+        assert env.world is not None
+        expert = Expert(env.world.track, VehicleParams())
+        speeds, info = [], {"laps": 0.0}
+        while info["laps"] < 1.0:
+            _o, _r, term, trunc, info = env.step(expert_action(env, expert))
+            speeds.append(info["speedX"] / 3.6)
+            assert not term and not trunc, info["termination"]
+    finally:
+        env.close()
+    from agents.train import _friction_speed
+
+    assert sum(speeds) / len(speeds) >= 0.75 * _friction_speed(scn)
 
 
 @pytest.mark.learning
 def test_heldout_completion_rises(tmp_path: Path) -> None:
-    """Budget: 16000 env steps (about 2-3 min here) on 40 generated tracks of an easy family (R >= 45 m,
-    3 lanes), with the shipped recipe's exploration and tau 0.01. The untrained policy completes no lap on
-    the 4 held-out tracks of the same family; after training it must complete at least one. Like every
-    learning test this CAN fail on a bad draw of the budget; it asserts a rise, not a level."""
-    cfg = TrainConfig(tracks="gen:0-39", heldout=f"gen:{HELDOUT_SEED0}-{HELDOUT_SEED0 + 3}", eval_train_tracks=2,
-                      family=EASY, steps=16000, seed=0, random_steps=5000, learning_starts=1000,
-                      eps_decay_steps=40000, eval_every=8000, eval_laps=1.0, log_every=1000, checkpoint_every=0,
-                      progress=False, episode_s=40.0, ddpg={"tau": 0.01})
-    sets = TrackSets.from_config(cfg)
-    _rows, before = evaluate_set(DDPG(cfg.ddpg_config()).act, cfg, sets.heldout, "heldout", cfg.seed)
-    res = train(cfg, tmp_path / "run")
-    log = pd.read_parquet(res.log_path)
+    """Budget: DAgger (agents.imitation, the method of ddpg_multitrack.pt) with 2 rounds of 150 steps on
+    each of 30 generated training tracks (about 1-2 min here). The untrained actor completes no lap on the
+    3 held-out tracks; afterwards it must complete at least one. Like every learning test this CAN fail on
+    a bad draw; it asserts a rise, not a level."""
+    from agents.ddpg import ActorInference
+    from agents.imitation import dagger, new_actor
+
+    heldout = f"gen:{HELDOUT_SEED0}-{HELDOUT_SEED0 + 2}"
+    cfg = TrainConfig(tracks="gen:0-29", heldout=heldout, eval_laps=1.0)
+    _rows, before = evaluate_set(ActorInference.from_actor(new_actor(0)), cfg, parse_track_set(heldout),
+                                 "heldout", 0)
+    dagger("gen:0-29", heldout, tmp_path / "run", rounds=1, steps_per_track=150, seed=0, epochs=8,
+           eval_train_tracks=1)
+    log = pd.read_parquet(tmp_path / "run" / "log.parquet")
     after = log[(log["kind"] == "eval_set") & (log["set"] == "heldout")]
-    print("held-out completion before", before["completion"], "during training", list(after["completion"]))
+    print("held-out completion before", before["completion"], "after each round", list(after["completion"]))
     assert before["completion"] == 0.0
-    assert after["completion"].max() > before["completion"]
+    assert after["completion"].iloc[-1] > before["completion"]
+
+
+def test_lap_metrics_first_lap_before_offroad() -> None:
+    from analysis.unseen_tracks import lap_metrics
+
+    t = pd.DataFrame({"time": [0.1, 0.2, 0.3, 0.4, 0.5], "speed": [10.0, 12.0, 14.0, 30.0, 30.0],
+                      "laps": [0.3, 0.6, 1.0, 1.1, 1.2], "offroad": [False, False, False, True, False],
+                      "e": [0.0, 1.0, -1.0, 5.0, 5.0]})
+    m = lap_metrics(t)
+    assert m["clean_lap"] and m["speed_mps"] == pytest.approx(12.0) and m["lat_dev_mean_m"] == pytest.approx(2 / 3)
+    assert m["lap_time_s"] == pytest.approx(0.3)
+    t2 = t.assign(offroad=[False, True, False, False, False])
+    m2 = lap_metrics(t2)
+    assert not m2["clean_lap"] and m2["speed_mps"] == pytest.approx(10.0)

@@ -1,0 +1,232 @@
+"""A privileged expert and DAgger (Ross, Gordon, Bagnell 2011) for the DDPG actor: a fast start across tracks.
+
+The expert knows the track (its curvature ahead and the friction-limited speed profile); the actor sees
+only the policy's observation (angle, 19 range finders, trackPos, speeds, rpm, wheel spin). The actor,
+the paper's 400-300 MLP with a tanh output (:class:`agents.ddpg.Actor`), regresses the expert's action on
+states visited by the expert (round 0) and then by the actor itself (DAgger rounds: the actor drives, the
+expert labels). This is a deviation from the paper's pure DDPG, used for ``ddpg_multitrack.pt`` because
+DDPG alone did not learn to drive unseen tracks in the compute budget (see the policy's record).
+
+Expert (:func:`expert_action`), at arc length s, lateral offset e [m], heading error psi [rad] (track
+heading - yaw), speed v [m/s]:
+
+1. steer: ``delta = atan(L kappa(s + v t_p)) + psi + atan(-k_e e / (1 + v))`` (curvature feed-forward on
+   the wheelbase L, Stanley's heading and cross-track terms, Hoffmann et al. 2007), command
+   ``delta / max_steer``;
+2. speed: the target is ``margin * v_f(s + v t_s)`` with ``v_f`` the friction-limited profile
+   (:func:`cosim.trackgen.friction_speed_profile`), accel command ``k_v (v_target - v)`` clipped to [-1, 1],
+   a throttle (not a brake) scaled by ``throttle_max (1 - throttle_steer_cut |steer|)`` (traction control).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, cast
+
+import numpy as np
+import torch
+
+from agents.ddpg import Actor, DDPGConfig
+from cosim.dynamics import VehicleParams
+from cosim.env import LoopTrackEnv
+from cosim.geometry import Track
+from cosim.scenario import Scenario
+from cosim.trackgen import friction_speed_profile, vehicle_limits
+
+
+@dataclass(frozen=True)
+class ExpertParams:
+    """Gains of the privileged expert (units in the names)."""
+
+    margin: float = 0.95
+    """Target speed as a share of the friction-limited profile [-]."""
+    k_e: float = 1.0
+    """Stanley cross-track gain [1/s]."""
+    preview_steer_s: float = 0.15
+    """Curvature preview for the feed-forward steer [s]."""
+    preview_speed_s: float = 0.5
+    """Speed-profile preview [s] (the actuators and the drivetrain lag)."""
+    k_v: float = 0.5
+    """Accel command per m/s of speed error [1/(m/s)]."""
+    throttle_max: float = 0.7
+    """Largest throttle command [-] (the rear axle's traction limit is reached below full throttle)."""
+    throttle_steer_cut: float = 0.8
+    """Throttle reduction per unit of |steer| [-]."""
+
+
+class Expert:
+    """The privileged expert of one track (profile precomputed)."""
+
+    def __init__(self, track: Track, params: VehicleParams, cfg: ExpertParams = ExpertParams()) -> None:
+        self.track, self.p, self.cfg = track, params, cfg
+        accel, brake = vehicle_limits(params)
+        self.ds = track.length / len(track.s_nodes)
+        self.v_profile = friction_speed_profile(track.curvature, self.ds, params.mu, math.inf, accel, brake)
+
+    def action(self, s: float, e: float, psi: float, v: float) -> np.ndarray:
+        c, p, tr = self.cfg, self.p, self.track
+        kappa = tr.curvature_at(s + v * c.preview_steer_s)
+        delta = math.atan(p.wheelbase * kappa) + psi + math.atan(-c.k_e * e / (1.0 + v))
+        steer = max(-1.0, min(1.0, delta / p.max_steer))
+        i = int(((s + v * c.preview_speed_s) % tr.length) / self.ds) % len(self.v_profile)
+        v_target = c.margin * float(self.v_profile[i])
+        accel = max(-1.0, min(1.0, c.k_v * (v_target - v)))
+        if accel > 0.0:  # rear-wheel drive: full throttle while steering spins the car (power oversteer)
+            accel *= c.throttle_max * (1.0 - c.throttle_steer_cut * abs(steer))
+        return np.array([steer, accel], dtype=np.float32)
+
+
+def expert_action(env: LoopTrackEnv, expert: Expert) -> np.ndarray:
+    """The expert's action in the env's current state."""
+    assert env.world is not None and env.world.snapshot is not None
+    snap = env.world.snapshot
+    return expert.action(snap.proj.s, snap.proj.e, snap.proj.heading_error, snap.ego.vx)
+
+
+def fit(actor: Actor, obs: np.ndarray, act: np.ndarray, epochs: int = 10, batch: int = 256, lr: float = 1e-3,
+        seed: int = 0) -> float:
+    """Regress the actor's tanh output on the expert's actions (mean squared error); returns the last loss."""
+    g = torch.Generator().manual_seed(seed)
+    x = torch.from_numpy(obs)
+    y = torch.from_numpy(np.clip(act, -0.98, 0.98))
+    opt = torch.optim.Adam(actor.parameters(), lr=lr)
+    loss = torch.tensor(0.0)
+    for _ in range(epochs):
+        perm = torch.randperm(len(x), generator=g)
+        for k in range(0, len(x), batch):
+            idx = perm[k:k + batch]
+            loss = torch.mean((actor(x[idx]) - y[idx]) ** 2)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+    return float(loss.detach())
+
+
+def new_actor(seed: int = 0) -> Actor:
+    cfg = DDPGConfig(seed=seed)
+    torch.manual_seed(seed)
+    return Actor(cfg.obs_dim, cfg.action_dim, cfg.hidden, cfg.final_init)
+
+
+# --------------------------------------------------------------------------------------------- DAgger
+def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_track: int = 250, seed: int = 0,
+           epochs: int = 10, eval_train_tracks: int = 5) -> Path:
+    """Round 0: the expert drives, the actor fits its actions; round i >= 1: each step the actor drives with
+    probability ``1 - 0.5**i`` (else the expert), the expert labels every state, the actor refits on all data
+    so far. After each round the actor is evaluated (one greedy lap, :func:`agents.train.evaluate_set`) on
+    the held-out tracks and the first training tracks. Writes ``out/final.pt`` (actor), ``out/log.parquet``
+    (``eval`` / ``eval_set`` / ``round`` rows) and returns the checkpoint path."""
+    import time
+
+    import pandas as pd
+
+    from agents.ddpg import ActorInference, CheckpointMetadata, save_checkpoint
+    from agents.track_sets import parse_track_set
+    from agents.train import TrainConfig, code_version, evaluate_set
+    from cosim.observation import normalisation, observation_layout
+
+    out.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(1)
+    train_scns = parse_track_set(tracks, training=True)
+    held = parse_track_set(heldout) if heldout else []
+    cfg = TrainConfig(tracks=tracks, heldout=heldout, eval_laps=1.0)
+    actor = new_actor(seed)
+    obs_all: list[np.ndarray] = []
+    act_all: list[np.ndarray] = []
+    rows: list[dict[str, Any]] = []
+    t0 = time.perf_counter()
+    rng = np.random.default_rng(seed)
+    for rnd in range(rounds + 1):
+        beta = 0.5**rnd  # probability that the expert drives a step
+        student = ActorInference.from_actor(actor)
+
+        def mixed(o: np.ndarray, _s: ActorInference = student, _b: float = beta) -> np.ndarray | None:
+            return None if rng.random() < _b else _s(o)
+
+        obs, act, stats = collect_mixed(train_scns, mixed, steps_per_track, seed + 1000 * rnd)
+        obs_all.append(obs)
+        act_all.append(act)
+        x, y = np.concatenate(obs_all), np.concatenate(act_all)
+        loss = fit(actor, x, y, epochs=epochs, seed=seed + rnd)
+        inf = ActorInference.from_actor(actor)
+        e: dict[str, Any] = {}
+        step = len(x)
+        for name, scns in (("train", train_scns[:eval_train_tracks]), ("heldout", held)):
+            if not scns:
+                continue
+            per, agg = evaluate_set(inf, cfg, scns, name, seed)
+            w = time.perf_counter() - t0
+            rows.extend({"kind": "eval", "step": step, "wall_s": w, "round": rnd, **r} for r in per)
+            rows.append({"kind": "eval_set", "step": step, "wall_s": w, "round": rnd, **agg})
+            e[f"{name}_completion"], e[f"{name}_speed_share"] = agg["completion"], agg["speed_share"]
+        rows.append({"kind": "round", "step": step, "wall_s": time.perf_counter() - t0, "round": rnd, "beta": beta,
+                     "samples": step, "fit_loss": loss, **stats, **e})
+        print(f"round {rnd}: beta {beta:.3f} samples {step} loss {loss:.4f} {stats} {e} "
+              f"wall {time.perf_counter() - t0:.0f} s", flush=True)
+        pd.DataFrame(rows).to_parquet(out / "log.parquet", index=False)
+        meta = CheckpointMetadata(
+            obs_layout=observation_layout(), obs_normalisation=normalisation(),
+            hyperparameters=DDPGConfig(seed=seed).to_dict(), training_track=tracks, seed=seed, steps=step,
+            code_version=code_version(),
+            extra={"method": "dagger", "round": rnd, "rounds": rounds, "steps_per_track": steps_per_track,
+                   "epochs": epochs, "heldout": heldout, "expert": ExpertParams().__dict__, "last_eval": e,
+                   "wall_s": time.perf_counter() - t0})
+        save_checkpoint(out / f"round{rnd}.pt", actor, meta)
+    final = out / "final.pt"
+    save_checkpoint(final, actor, meta)
+    return final
+
+
+def collect_mixed(scenarios: list[Scenario], policy: Any, steps_per_track: int, seed: int,
+                  episode_s: float = 60.0) -> tuple[np.ndarray, np.ndarray, dict[str, float]]:
+    """:func:`collect` where ``policy(obs)`` may return None for "the expert drives this step"."""
+    obs_l, act_l = [], []
+    episodes = offroad = 0
+    rng = np.random.default_rng(seed)
+    for scn in scenarios:
+        env = LoopTrackEnv(scn, random_start=True)
+        env.scenario = env.scenario.with_overrides(duration_s=min(episode_s, scn.duration_s))
+        try:
+            n = 0
+            while n < steps_per_track:
+                obs, _ = env.reset(seed=int(rng.integers(2**31 - 1)))
+                assert env.world is not None
+                expert = Expert(env.world.track, VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle)))
+                episodes += 1
+                while n < steps_per_track:
+                    label = expert_action(env, expert)
+                    obs_l.append(obs)
+                    act_l.append(label)
+                    a = policy(obs)
+                    obs, _r, term, trunc, info = env.step(label if a is None else a)
+                    n += 1
+                    if term or trunc:
+                        offroad += int(bool(info["offroad"]))
+                        break
+        finally:
+            env.close()
+    return np.asarray(obs_l, np.float32), np.asarray(act_l, np.float32), {"episodes": episodes, "offroad": offroad}
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python -m agents.imitation", description=__doc__.splitlines()[0])
+    p.add_argument("--tracks", default="gen:0-99")
+    p.add_argument("--heldout", default="gen:100000-100009")
+    p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--steps-per-track", type=int, default=250)
+    p.add_argument("--epochs", type=int, default=10)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", type=Path, required=True)
+    a = p.parse_args(argv)
+    print(dagger(a.tracks, a.heldout, a.out, a.rounds, a.steps_per_track, a.seed, a.epochs))
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())
