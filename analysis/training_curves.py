@@ -27,14 +27,22 @@ def plot_curves(log: pd.DataFrame, path: Path | str, title: str = "") -> Path:
     ep = log[log["kind"] == "episode"]
     sets = log[log["kind"] == "eval_set"] if "set" in log.columns else log.iloc[0:0]
     fig, axes = plt.subplots(2, 2, figsize=(11, 7), dpi=100)
+    rounds = log[log["kind"] == "round"]
     ax = axes[0, 0]
-    ax.plot(win["step"], win["q_mean"], color="tab:blue")
-    ax.set_title("average Q of the sampled batches")
+    if len(win):
+        ax.plot(win["step"], win["q_mean"], color="tab:blue")
+        ax.set_title("average Q of the sampled batches")
+    elif len(rounds):  # a DAgger log (agents.imitation): the fit loss per round
+        ax.plot(rounds["step"], rounds["fit_loss"], "o-", color="tab:blue")
+        ax.set_title("imitation loss (MSE to the expert) after each round")
     ax = axes[0, 1]
     if len(ep):
         ax.plot(ep["step"], ep["return"], ".", ms=2, alpha=0.3, color="0.5")
         ax.plot(ep["step"], ep["return"].rolling(50, min_periods=1).mean(), color="tab:blue")
-    ax.set_title("training episode return (mean of 50)")
+        ax.set_title("training episode return (mean of 50)")
+    elif len(rounds):
+        ax.plot(rounds["step"], rounds["wall_s"] / 60.0, "o-", color="tab:blue")
+        ax.set_title("wall time [min]")
     if len(sets):
         for name, g in sets.groupby("set"):
             axes[1, 0].plot(g["step"], g["completion"], "o-", label=f"{name} ({int(g['n_tracks'].iloc[0])} tracks)")
@@ -44,14 +52,14 @@ def plot_curves(log: pd.DataFrame, path: Path | str, title: str = "") -> Path:
         axes[1, 1].set_title("mean speed / friction-limited lap speed")
         axes[1, 0].legend()
         axes[1, 1].legend()
-    else:
+    elif "eval_laps" in log.columns:
         ev = log[log["kind"] == "eval"]
         axes[1, 0].plot(ev["step"], ev["eval_laps"], "o-")
         axes[1, 0].set_title("greedy evaluation laps")
         axes[1, 1].plot(ev["step"], ev["eval_speed_mean_mps"], "o-")
         axes[1, 1].set_title("greedy evaluation mean speed [m/s]")
     for a in axes.flat:
-        a.set_xlabel("env steps")
+        a.set_xlabel("env steps (DAgger: labelled samples)")
         a.grid(alpha=0.3)
     if title:
         fig.suptitle(title)
