@@ -69,8 +69,9 @@ from agents.ddpg import (
 from agents.track_sets import TrackSampler, parse_track_set
 from cosim import __version__ as COSIM_VERSION
 from cosim.dynamics import VehicleParams
-from cosim.env import REWARD_SCALE_KMH, LoopTrackEnv
+from cosim.env import LoopTrackEnv
 from cosim.observation import normalisation, observation_layout
+from cosim.rules import PAPER_REWARD_SCALE_KMH as REWARD_SCALE_KMH
 from cosim.scenario import Scenario, ScenarioError, load_scenario
 from cosim.trackgen import GeneratedTrack, friction_lap_speed
 from cosim.tracks import load_track
