@@ -112,7 +112,7 @@ def new_actor(seed: int = 0) -> Actor:
 
 # --------------------------------------------------------------------------------------------- DAgger
 def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_track: int = 250, seed: int = 0,
-           epochs: int = 10, eval_train_tracks: int = 5) -> Path:
+           epochs: int = 10, eval_train_tracks: int = 5, expert: ExpertParams = ExpertParams()) -> Path:
     """Round 0: the expert drives, the actor fits its actions; round i >= 1: each step the actor drives with
     probability ``1 - 0.5**i`` (else the expert), the expert labels every state, the actor refits on all data
     so far. After each round the actor is evaluated (one greedy lap, :func:`agents.train.evaluate_set`) on
@@ -145,7 +145,7 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
         def mixed(o: np.ndarray, _s: ActorInference = student, _b: float = beta) -> np.ndarray | None:
             return None if rng.random() < _b else _s(o)
 
-        obs, act, stats = collect_mixed(train_scns, mixed, steps_per_track, seed + 1000 * rnd)
+        obs, act, stats = collect_mixed(train_scns, mixed, steps_per_track, seed + 1000 * rnd, expert=expert)
         obs_all.append(obs)
         act_all.append(act)
         x, y = np.concatenate(obs_all), np.concatenate(act_all)
@@ -171,7 +171,7 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
             hyperparameters=DDPGConfig(seed=seed).to_dict(), training_track=tracks, seed=seed, steps=step,
             code_version=code_version(),
             extra={"method": "dagger", "round": rnd, "rounds": rounds, "steps_per_track": steps_per_track,
-                   "epochs": epochs, "heldout": heldout, "expert": ExpertParams().__dict__, "last_eval": e,
+                   "epochs": epochs, "heldout": heldout, "expert": expert.__dict__, "last_eval": e,
                    "wall_s": time.perf_counter() - t0})
         save_checkpoint(out / f"round{rnd}.pt", actor, meta)
     final = out / "final.pt"
@@ -180,7 +180,8 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
 
 
 def collect_mixed(scenarios: list[Scenario], policy: Any, steps_per_track: int, seed: int,
-                  episode_s: float = 60.0) -> tuple[np.ndarray, np.ndarray, dict[str, float]]:
+                  episode_s: float = 60.0, expert: ExpertParams = ExpertParams()
+                  ) -> tuple[np.ndarray, np.ndarray, dict[str, float]]:
     """:func:`collect` where ``policy(obs)`` may return None for "the expert drives this step"."""
     obs_l, act_l = [], []
     episodes = offroad = 0
@@ -193,10 +194,10 @@ def collect_mixed(scenarios: list[Scenario], policy: Any, steps_per_track: int, 
             while n < steps_per_track:
                 obs, _ = env.reset(seed=int(rng.integers(2**31 - 1)))
                 assert env.world is not None
-                expert = Expert(env.world.track, VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle)))
+                teacher = Expert(env.world.track, VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle)), expert)
                 episodes += 1
                 while n < steps_per_track:
-                    label = expert_action(env, expert)
+                    label = expert_action(env, teacher)
                     obs_l.append(obs)
                     act_l.append(label)
                     a = policy(obs)
@@ -220,9 +221,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--steps-per-track", type=int, default=250)
     p.add_argument("--epochs", type=int, default=10)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--margin", type=float, default=ExpertParams().margin,
+                   help="expert's target speed as a share of the friction-limited profile")
     p.add_argument("--out", type=Path, required=True)
     a = p.parse_args(argv)
-    print(dagger(a.tracks, a.heldout, a.out, a.rounds, a.steps_per_track, a.seed, a.epochs))
+    print(dagger(a.tracks, a.heldout, a.out, a.rounds, a.steps_per_track, a.seed, a.epochs,
+                 expert=ExpertParams(margin=a.margin)))
     return 0
 
 

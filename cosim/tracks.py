@@ -329,9 +329,12 @@ def load_track(name_or_net_path: str | Path | GeneratedTrack, edges: list[str] |
     ``edges`` is the loop in driving order; None finds the longest closed loop automatically.
     """
     if isinstance(name_or_net_path, GeneratedTrack):
-        from cosim.trackgen import build
+        from cosim.trackgen import TrackGenError, build
 
-        name_or_net_path = build(name_or_net_path.generated)
+        try:
+            name_or_net_path = build(name_or_net_path.generated)
+        except TrackGenError as exc:
+            raise TrackError(f"generated track {name_or_net_path}: {exc}") from None
     text = str(name_or_net_path)
     if text.endswith(".net.xml"):
         path = Path(text).resolve()

@@ -1,7 +1,8 @@
 """Parameter distributions in scenario files: sampled per seed, checked over their whole range, frozen.
 
-Any numeric field of ``[ego]`` (``[ego.vehicle]`` too), ``[traffic]``, ``[[vehicles]]`` and ``[[events]]``
-may be a distribution instead of a value::
+Any numeric field of ``[ego]`` (``[ego.vehicle]`` too), ``[traffic]``, ``[[vehicles]]``, ``[[events]]`` and a
+generated track (``track = { generated = { min_radius_m = { uniform = [10, 20] } } }``, paths
+``track.generated.KEY``) may be a distribution instead of a value::
 
     speed_mps = { uniform = [10.0, 20.0] }                 # uniform on [a, b] (ints: every integer in it)
     ahead_m = { normal = [40.0, 5.0], clip = [25, 60] }    # normal(mean, sd), clipped to [lo, hi]
@@ -50,7 +51,7 @@ if TYPE_CHECKING:
     from cosim.scenario import Scenario
 
 KINDS = ("uniform", "normal", "choice")
-SECTIONS = ("ego", "traffic", "vehicles", "events")
+SECTIONS = ("ego", "traffic", "vehicles", "events", "track")
 UNCLIPPED_NORMAL_SD = 4.0  # an unclipped normal is checked (and searched) over mean +- this many sd [-]
 Value = float | int
 
@@ -133,7 +134,12 @@ def _is_distribution(v: object) -> bool:
 
 def _integer_field(section: str, key: str) -> bool:
     """True when the scenario model declares ``key`` of ``section`` as an integer (not a float)."""
-    model = _MODELS.get(section)
+    if section == "track.generated":
+        from cosim.trackgen import TrackGenSpec
+
+        model: Any = TrackGenSpec
+    else:
+        model = _MODELS.get(section)
     fields = getattr(model, "model_fields", {})
     if key not in fields:
         return False
@@ -192,7 +198,12 @@ def _slots(data: dict) -> Iterator[tuple[str, str, str, Any, Any]]:
     """(path, section, key, container, index) of every leaf in the varied sections."""
     for section in SECTIONS:
         block = data.get(section)
-        if section in ("ego", "traffic") and isinstance(block, dict):
+        if section == "track":  # a generated track's parameters: track = { generated = { seed = 7, ... } }
+            gen = block.get("generated") if isinstance(block, dict) else None
+            if isinstance(gen, dict):
+                for key in gen:
+                    yield f"track.generated.{key}", "track.generated", key, gen, key
+        elif section in ("ego", "traffic") and isinstance(block, dict):
             for key, v in block.items():
                 if key == "vehicle" and isinstance(v, dict) and not _is_distribution(v):
                     for pk in v:
@@ -293,6 +304,8 @@ def set_fields(data: dict, values: dict[str, Value], src: str) -> dict:
                     raise ScenarioError(src, path, "unknown field path")
                 block = block.setdefault("vehicle", {})
             block[parts[-1]] = v
+        elif parts[:2] == ["track", "generated"] and len(parts) == 3 and isinstance(new.get("track"), dict):
+            new["track"].setdefault("generated", {})[parts[2]] = v
         elif section in ("vehicles", "events") and len(parts) == 3:
             items = new.get(section, [])
             if section == "vehicles":

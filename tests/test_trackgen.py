@@ -168,3 +168,16 @@ def test_family_keys_are_spec_fields() -> None:
     assert set(FAMILY_DEFAULT) <= set(TrackGenSpec.model_fields)
     with pytest.raises(ValueError, match="unknown track parameters"):
         family_spec(0, {"radius": (1, 2)})
+
+
+def test_track_parameters_as_distributions(tmp_path: Path) -> None:
+    f = tmp_path / "var.toml"
+    f.write_text('track = { generated = { seed = 7, min_radius_m = { uniform = [10.0, 20.0] }, '
+                 'corners = { choice = [6, 8] } } }\nduration_s = 5.0\n[traffic]\ncount = 0\n')
+    nominal = load_scenario(f)
+    assert nominal.track.generated.min_radius_m == 15.0 and nominal.track.generated.corners == 6  # type: ignore[union-attr]
+    drawn = [load_scenario(f, seed=k).track for k in range(6)]
+    radii = [t.generated.min_radius_m for t in drawn]  # type: ignore[union-attr]
+    assert all(10.0 <= r <= 20.0 for r in radii) and len(set(radii)) == 6
+    assert {t.generated.corners for t in drawn} <= {6, 8}  # type: ignore[union-attr]
+    assert load_scenario(f, seed=3).track == drawn[3]
