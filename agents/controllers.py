@@ -40,7 +40,7 @@ def policy_file(name_or_path: str | Path | None) -> Path:
     text = str(name_or_path)
     if "/" not in text and "\\" not in text and not text.endswith(".pt"):
         stem = text if text.startswith("ddpg_") else f"ddpg_{text}"
-        if (POLICY_DIR / f"{stem}.pt").is_file() or not Path(text).exists():
+        if (POLICY_DIR / f"{stem}.pt").is_file() and not Path(text).exists():
             return POLICY_DIR / f"{stem}.pt"
     return Path(text)
 

@@ -112,10 +112,11 @@ def new_actor(seed: int = 0) -> Actor:
 
 # --------------------------------------------------------------------------------------------- DAgger
 def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_track: int = 250, seed: int = 0,
-           epochs: int = 10, eval_train_tracks: int = 5, expert: ExpertParams = ExpertParams()) -> Path:
+           epochs: int = 10, eval_train_tracks: int = 5, expert: ExpertParams = ExpertParams(),
+           family: dict[str, Any] | None = None) -> Path:
     """Round 0: the expert drives, the actor fits its actions; round i >= 1: each step the actor drives with
     probability ``1 - 0.5**i`` (else the expert), the expert labels every state, the actor refits on all data
-    so far. After each round the actor is evaluated (one greedy lap, :func:`agents.train.evaluate_set`) on
+    so far (``family``: the generated-track family of ``gen:`` items). After each round the actor is evaluated (one greedy lap, :func:`agents.train.evaluate_set`) on
     the held-out tracks and the first training tracks. Writes ``out/final.pt`` (actor), ``out/log.parquet``
     (``eval`` / ``eval_set`` / ``round`` rows) and returns the checkpoint path."""
     import time
@@ -129,9 +130,9 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
 
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(1)
-    train_scns = parse_track_set(tracks, training=True)
-    held = parse_track_set(heldout) if heldout else []
-    cfg = TrainConfig(tracks=tracks, heldout=heldout, eval_laps=1.0)
+    train_scns = parse_track_set(tracks, family=family, training=True)
+    held = parse_track_set(heldout, family=family) if heldout else []
+    cfg = TrainConfig(tracks=tracks, heldout=heldout, eval_laps=1.0, family=dict(family or {}))
     actor = new_actor(seed)
     obs_all: list[np.ndarray] = []
     act_all: list[np.ndarray] = []
