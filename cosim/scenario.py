@@ -234,8 +234,11 @@ class Scenario(_Frozen):
     @classmethod
     def _generated_track(cls, v: object) -> object:
         """A table is a generated track: report its own field (e.g. ``generated.min_radius_m``), not the union's."""
-        if not isinstance(v, dict):
+        if isinstance(v, str | GeneratedTrack):
             return v
+        if not isinstance(v, dict):
+            raise ValueError("should be a valid string (a bundled track or a .net.xml path) or a table "
+                             "{ generated = { seed = ..., ... } }")
         try:
             return GeneratedTrack.model_validate(v)
         except ValidationError as exc:
