@@ -129,7 +129,7 @@ def scenario_files(scenario: str) -> tuple[Path, Path | None]:
 
     path = resolve_scenario_path(split_variant(scenario)[0]).resolve()
     scn = load_scenario(path)
-    net = Path(scn.track) if scn.track.endswith(".net.xml") else None
+    net = Path(scn.track) if isinstance(scn.track, str) and scn.track.endswith(".net.xml") else None
     return path, net
 
 
