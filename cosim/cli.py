@@ -61,7 +61,7 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
 
     for path in sorted(SCENARIO_DIR.glob("*.toml")):
         scn = load_scenario(path)
-        print(f"{scn.name:34s} {scn.track:11s} {scn.duration_s:6.0f} s  {scn.description}")
+        print(f"{scn.name:34s} {str(scn.track):11s} {scn.duration_s:6.0f} s  {scn.description}")
     return 0
 
 
@@ -147,6 +147,8 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     add_batch_commands(sub)
     from cosim.tune import add_tune_command
     add_tune_command(sub)
+    from cosim.trackgen import add_tracks_command
+    add_tracks_command(sub)
     # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
     return parser
 

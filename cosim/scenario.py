@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal, cast
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from cosim.trackgen import GeneratedTrack
+
 if TYPE_CHECKING:
     from pydantic_core import ErrorDetails
 
@@ -272,7 +274,10 @@ class Scenario(_Frozen):
         description="scenario name (default: the file stem): letters, digits and _.@=,+-; at most 200"
     )
     description: str = Field(default="", description="one line: what this scenario tests")
-    track: str = Field(description="bundled track name or a path to a SUMO .net.xml")
+    track: str | GeneratedTrack = Field(
+        description="bundled track name, a path to a SUMO .net.xml, or { generated = { seed = 7, ... } } "
+        "(cosim.trackgen.TrackGenSpec)"
+    )
     loop_edges: list[str] | None = Field(default=None, description="ordered loop edges for a user net; None = find it")
     duration_s: Annotated[float, Field(gt=0, le=MAX_DURATION_S, allow_inf_nan=False)] = Field(
         default=60.0, description="episode time limit [s]"
@@ -293,6 +298,21 @@ class Scenario(_Frozen):
     params: dict[str, float | int] = Field(
         default_factory=dict, description="path -> value of each varied field, as sampled (set by the loader)"
     )
+
+    @field_validator("track", mode="before")
+    @classmethod
+    def _generated_track(cls, v: object) -> object:
+        """A table is a generated track: report its own field (e.g. ``generated.min_radius_m``), not the union's."""
+        if isinstance(v, str | GeneratedTrack):
+            return v
+        if not isinstance(v, dict):
+            raise ValueError("should be a valid string (a bundled track or a .net.xml path) or a table "
+                             "{ generated = { seed = ..., ... } }")
+        try:
+            return GeneratedTrack.model_validate(v)
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            raise ValueError(f"{_loc(err)}: {_reason(err)}") from None
 
     @field_validator("duration_s")
     @classmethod
