@@ -21,6 +21,10 @@ load average at the start and end is reported with the machine). Sections:
 5. ``profile``: where one co-simulation step's time goes (fusion, 30 vehicles): the real World, each of its
    named stages timed by its ``on_stage`` hook, and the runner's parts (controller, row, end checks).
 
+Sections run in the order cosim, latency, batch, ddpg, profile: torch is imported first by ``ddpg``, so the
+batches start their workers as a plain ``cosim batch`` does (forked: see :mod:`cosim.batch`).
+``--ddpg-before REV`` also times the learner of git revision REV in the same run (before/after a change).
+
 The CSV has one row per figure: section, item, value, unit, baseline (name), baseline_value, ratio, goal, met.
 """
 
@@ -68,6 +72,10 @@ FULL = Settings()
 QUICK = Settings(cosim_steps=600, cosim_repeats=2, latency_steps=1500, latency_repeats=3, ddpg_updates=100,
                  ddpg_repeats=3, batch_runs=(2, 4), batch_duration_s=30.0, batch_repeats=2,
                  profile_steps=1500, profile_repeats=2)
+GOALS = Settings(vehicles=(0, 30), cosim_steps=600, cosim_repeats=3, latency_steps=1500, latency_repeats=3,
+                 ddpg_updates=100, ddpg_repeats=3, batch_runs=(2, 8), batch_vehicles=(30,), batch_duration_s=60.0,
+                 batch_repeats=2, profile_steps=1500, profile_repeats=2)
+"""The issue's goal figures only (30 vehicles; 2 and 8 runs of 60 s): what the README's table reports."""
 CONTROLLER = "fusion"
 PROFILE_VEHICLES = 30
 
@@ -139,8 +147,9 @@ def cpu_model() -> str:
 
 
 def describe_machine(res: Results) -> None:
+    from importlib.metadata import version
+
     import libsumo
-    import torch
 
     la = os.getloadavg()
     res.add("machine", "cpu_model", cpu_model())
@@ -150,7 +159,7 @@ def describe_machine(res: Results) -> None:
     res.add("machine", "python", platform.python_version())
     sumo = libsumo.getVersion()
     res.add("machine", "sumo (libsumo)", sumo[1] if isinstance(sumo, tuple) else str(sumo))
-    res.add("machine", "torch", f"{torch.__version__} (intra-op threads {torch.get_num_threads()})")
+    res.add("machine", "torch", version("torch") + " (not imported before section ddpg: batch workers may fork)")
     res.add("machine", "numpy", np.__version__)
     res.add("machine", "platform", platform.platform())
 
@@ -158,15 +167,24 @@ def describe_machine(res: Results) -> None:
 # --------------------------------------------------------------------------------------------- 1. co-sim
 def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
     from benchmarks.cosim_speed import bare_steps_per_s, bench_scenario, cosim_steps_per_s
+    from cosim import geometry
 
     steps = cfg.cosim_steps
-    runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": []} for n in cfg.vehicles}
+    runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": [], "numpy_rays": []}
+                                               for n in cfg.vehicles}
     scns = {n: bench_scenario(n, steps) for n in cfg.vehicles}
+    compiled = geometry._rays
     for _ in range(cfg.cosim_repeats):  # interleaved: a load change hits the figure and its baseline alike
         for n in cfg.vehicles:
             r = runs[n]
             r["bare"].append(bare_steps_per_s(scns[n], steps))
             r["cosim"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
+            if compiled is not None and n == PROFILE_VEHICLES:  # before cosim/_rays.c: the numpy range finders
+                geometry._rays = None
+                try:
+                    r["numpy_rays"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
+                finally:
+                    geometry._rays = compiled
             with contextlib.redirect_stdout(io.StringIO()):  # TraCI's "Retrying in 1 seconds" while connecting
                 r["traci"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER, backend="traci"))
     out = {}
@@ -176,6 +194,11 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
         goal = n == PROFILE_VEHICLES
         res.add("cosim", f"{n} veh: co-sim (fusion, libsumo)", c, "steps/s", "bare libsumo, same traffic", b,
                 c / b, ">= 0.5" if goal else "", (c / b >= 0.5) if goal else None, headline=True)
+        if runs[n]["numpy_rays"]:
+            u = median(runs[n]["numpy_rays"])
+            res.add("cosim", f"{n} veh: co-sim with the numpy range finders (before the C loop)", u, "steps/s",
+                    "bare libsumo, same traffic", b, u / b, note=f"the compiled rays make the step {c / u:.2f}x faster",
+                    headline=True)
         res.add("cosim", f"{n} veh: co-sim over TraCI (the same loop)", t, "steps/s", "co-sim over libsumo", c,
                 t / c, note=f"libsumo is {c / t:.1f}x faster", headline=n == PROFILE_VEHICLES)
     res.add("cosim", "steps per run / repeats (median)", f"{steps} / {cfg.cosim_repeats}")
@@ -361,7 +384,24 @@ class PlainLoop:
                     tp.mul_(1.0 - cfg.tau).add_(sp, alpha=cfg.tau)
 
 
-def section_ddpg(res: Results, cfg: Settings) -> None:
+def learner_at(rev: str) -> Any:
+    """The ``DDPG`` class of ``agents/ddpg.py`` at git revision ``rev`` (its imports resolve in this tree)."""
+    import importlib.util
+    import subprocess
+
+    src = subprocess.run(["git", "show", f"{rev}:agents/ddpg.py"], capture_output=True, text=True, check=True,
+                         cwd=Path(__file__).resolve().parents[1]).stdout
+    path = Path(tempfile.mkdtemp(prefix="cosim-ddpg-")) / "ddpg_before.py"
+    path.write_text(src)
+    spec = importlib.util.spec_from_file_location("ddpg_before", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["ddpg_before"] = module
+    spec.loader.exec_module(module)
+    return module.DDPG
+
+
+def section_ddpg(res: Results, cfg: Settings, before_rev: str | None = None) -> None:
     import torch
 
     from agents.ddpg import DDPG, DDPGConfig
@@ -384,6 +424,12 @@ def section_ddpg(res: Results, cfg: Settings) -> None:
             learner.observe(data["obs"][i], data["action"][i], float(data["reward"][i]), data["next_obs"][i],
                             bool(data["done"][i]))
         plain = PlainLoop(dcfg, data)
+        before = None
+        if before_rev:  # the learner as it was at another revision, fed the same transitions
+            before = learner_at(before_rev)(dcfg)
+            for i in range(n):
+                before.observe(data["obs"][i], data["action"][i], float(data["reward"][i]), data["next_obs"][i],
+                               bool(data["done"][i]))
 
         # matmul FLOP/s of this CPU (1 thread): the update's dominant shape and a large square one
         def mm_rate(m: int, k: int, nn: int, calls: int) -> float:
@@ -404,10 +450,14 @@ def section_ddpg(res: Results, cfg: Settings) -> None:
         k = cfg.ddpg_updates
         block(learner.update, 20)
         block(plain.update, 20)
-        ups_l, ups_p, mm_small, mm_big = [], [], [], []
+        if before is not None:
+            block(before.update, 20)
+        ups_l, ups_p, ups_b, mm_small, mm_big = [], [], [], [], []
         for _ in range(cfg.ddpg_repeats):
             ups_l.append(block(learner.update, k))
             ups_p.append(block(plain.update, k))
+            if before is not None:
+                ups_b.append(block(before.update, k))
             mm_small.append(mm_rate(dcfg.batch_size, dcfg.hidden[0], dcfg.hidden[1], 300))
             mm_big.append(mm_rate(1024, 1024, 1024, 4))
     finally:
@@ -418,6 +468,11 @@ def section_ddpg(res: Results, cfg: Settings) -> None:
     floor_small, floor_big = rs / flops, rb / flops  # updates/s if only the matmuls cost time
     res.add("ddpg", "DDPG().update() (batch 64, 400-300, 1 thread)", ul, "updates/s", "plain torch loop", up,
             ul / up, ">= 1 (no slower)", ul / up >= 1.0, note="plain: Adam defaults, critic not frozen")
+    if ups_b:
+        ub = median(ups_b)
+        res.add("ddpg", f"DDPG().update() now vs at {before_rev} (same run, interleaved)", ul, "updates/s",
+                f"learner at {before_rev}", ub, ul / ub, ">= 1 (no slower)", ul / ub >= 0.95,
+                note="met within 5 % (timing noise on a shared machine)")
     res.add("ddpg", "matmul FLOPs of one update (learner / plain loop)", f"{flops / 1e6:.1f} / {flops_plain / 1e6:.1f}",
             "MFLOP")
     res.add("ddpg", "torch.mm 64x400 @ 400x300 (1 thread)", rs / 1e9, "GFLOP/s", "torch.mm 1024^3", rb / 1e9, rs / rb)
@@ -470,6 +525,11 @@ def section_batch(res: Results, cfg: Settings) -> None:
     res.add("batch", f"1 worker: {most} runs x {PROFILE_VEHICLES} veh ({dur})", one, "s wall")
     res.add("batch", f"2 workers: {most} runs x {PROFILE_VEHICLES} veh", two, "s wall", "1 worker", one,
             one / two, ">= 1.8 (speed-up)", one / two >= 1.8, note="ratio = speed-up of 2 workers")
+    cores = {w: median([m["worker_cores_used"] for m in info[(w, most, PROFILE_VEHICLES)]]) for w in (1, 2)}
+    cpu1, cpu2 = one * cores[1], two * cores[2]  # worker CPU seconds of the whole batch
+    res.add("batch", "  2 vs 1 worker with a core each (estimate: 2 x worker CPU 1 w / worker CPU 2 w)",
+            2.0 * cpu1 / cpu2, "", "", None, None, headline=True,
+            note="the wall speed-up where each worker has a core of its own; the supervisor's serial part aside")
     for c in ((1, most, PROFILE_VEHICLES), (2, most, PROFILE_VEHICLES)):
         ms = info[c]
         res.add("batch", f"  {c[0]} worker(s): process start per run", median([m["process_start_s"] for m in ms]),
@@ -477,6 +537,12 @@ def section_batch(res: Results, cfg: Settings) -> None:
                 median([m["process_start_s"] / m["stepping_s_per_run"] for m in ms]))
         res.add("batch", f"  {c[0]} worker(s): busy share of the workers", median([m["worker_busy_share"] for m in ms]),
                 "", "", None, None)
+        res.add("batch", f"  {c[0]} worker(s): cores the workers got (CPU s / wall s)",
+                median([m["worker_cores_used"] for m in ms]), "cores", "workers", float(c[0]),
+                median([m["worker_cores_used"] for m in ms]) / c[0], headline=True,
+                note="below the workers: other processes held the cores")
+        res.add("batch", f"  {c[0]} worker(s): worker CPU per run", median([m["worker_cpu_s_per_run"] for m in ms]),
+                "s", headline=True)
     r0 = min(cfg.batch_runs)
     base_wall = wl[(2, r0, PROFILE_VEHICLES)]
     for r in cfg.batch_runs:
@@ -615,6 +681,11 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
     # episodes of at most 1000 steps (seeds 0, 1, ...): the fusion sometimes loses the road in long runs
     n_ep = max(1, math.ceil(cfg.profile_steps / 1000))
     ep_steps = math.ceil(cfg.profile_steps / n_ep)
+    from cosim import geometry
+
+    compiled = geometry._rays
+    rays_np: list[float] = []
+    rays_c: list[float] = []
     accs, walls, floors, bares = [], [], [], []  # per repeat: per-step figures
     done = []
     for _ in range(cfg.profile_repeats):  # interleaved with its two SUMO-only baselines
@@ -631,6 +702,14 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
             n_r += n
             floor_r += moved_ego_sumo_only(poses, seed) * n
             bare_r += n / bare_steps_per_s(bench_scenario(PROFILE_VEHICLES, ep_steps), n, seed)
+            if compiled is not None:  # the same episode with the numpy range finders (before cosim/_rays.c)
+                geometry._rays = None
+                try:
+                    acc_np, _, rows_np = profiled_run(ep_steps, seed=seed)
+                finally:
+                    geometry._rays = compiled
+                rays_np.append(acc_np["rays"] / len(rows_np))
+                rays_c.append(acc["rays"] / n)
         accs.append({k: v / n_r for k, v in acc_r.items()})
         walls.append(wall_r / n_r)
         floors.append(floor_r / n_r)
@@ -647,6 +726,10 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
             total_us, unattributed / total_us)
     cats["Python overhead"] = cats.get("Python overhead", 0.0) + unattributed
     res.add("profile", "step total (runner loop, instrumented)", total_us, "us/step")
+    if rays_np:
+        rc, rn = median(rays_c) * 1e6, median(rays_np) * 1e6
+        res.add("profile", "range finders: compiled loop (cosim/_rays.c) vs numpy, same episodes", rc, "us/step",
+                "numpy range finders", rn, rc / rn, headline=True, note=f"{rn / rc:.1f}x faster")
     for cat in sorted(cats, key=lambda c: -cats[c]):
         res.add("profile", f"by category: {cat}", cats[cat], "us/step", "step total", total_us, cats[cat] / total_us,
                 headline=True)
@@ -676,11 +759,14 @@ def summary_rows(res: Results) -> pd.DataFrame:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="the ~2 minute version (fewer steps and repeats)")
+    ap.add_argument("--goals", action="store_true", help="only what the goals need (see GOALS), fewer repeats")
     ap.add_argument("--csv", type=Path, default=None, help="write every figure to this CSV file")
+    ap.add_argument("--ddpg-before", default=None, metavar="REV",
+                    help="also time the DDPG learner of git revision REV, interleaved (before/after a change)")
     ap.add_argument("--only", default="cosim,latency,ddpg,batch,profile",
                     help="comma-separated sections to run (default: all)")
     a = ap.parse_args(argv)
-    cfg = QUICK if a.quick else FULL
+    cfg = GOALS if a.goals else QUICK if a.quick else FULL
     only = {s.strip() for s in a.only.split(",") if s.strip()}
     unknown = only - {"cosim", "latency", "ddpg", "batch", "profile"}
     if unknown:
@@ -699,9 +785,9 @@ def main(argv: list[str] | None = None) -> int:
         ("cosim", "1. co-simulation steps/s vs bare libsumo and vs TraCI", lambda: section_cosim(res, cfg)),
         ("latency", "2. fusion controller decision time per step (one core)",
          lambda: section_latency(res, cfg, 1e6 / cosim[PROFILE_VEHICLES]["cosim"] if cosim else None)),
-        ("ddpg", "3. DDPG learner updates/s vs a plain torch loop and the arithmetic floor",
-         lambda: section_ddpg(res, cfg)),
         ("batch", "4. batch throughput: workers, runs, traffic", lambda: section_batch(res, cfg)),
+        ("ddpg", "3. DDPG learner updates/s vs a plain torch loop and the arithmetic floor",
+         lambda: section_ddpg(res, cfg, a.ddpg_before)),
         ("profile", f"5. per-step profile of the co-simulation loop ({CONTROLLER}, {PROFILE_VEHICLES} vehicles)",
          lambda: section_profile(res, cfg, cast("float | None", shared.get("latency")))),
     ]
