@@ -124,17 +124,21 @@ def _successors(edge: sumolib.net.edge.Edge) -> list[str]:
 
 
 def find_loop(net: sumolib.net.Net, net_file: Path | str = "") -> list[str]:
-    """Longest simple directed cycle of normal edges (by length), starting at its first edge in file order."""
+    """Longest simple directed cycle of normal edges (by length), starting at its first edge in file order.
+
+    Simple in junctions too: the loop passes each node once, so it never detours down a dead-end side road
+    and back (netconvert's default turnarounds make such edge-simple cycles)."""
     edges = _normal_edges(net)
     order = {e.getID(): k for k, e in enumerate(edges)}
     succ = {e.getID(): _successors(e) for e in edges}
     length = {e.getID(): e.getLength() for e in edges}
+    to_node = {e.getID(): e.getToNode().getID() for e in edges}
     best: tuple[float, list[str]] = (0.0, [])
     expansions = 0
     for start in order:  # cycles whose smallest-order edge is `start`
-        stack = [(start, [start], length[start])]
+        stack = [(start, [start], frozenset({to_node[start]}), length[start])]
         while stack:
-            cur, path, total = stack.pop()
+            cur, path, nodes, total = stack.pop()
             expansions += 1
             if expansions > _MAX_CYCLE_EXPANSIONS:
                 raise TrackError(f"net {Path(net_file).name}: too many cycles to search; give the loop's edges")
@@ -142,8 +146,8 @@ def find_loop(net: sumolib.net.Net, net_file: Path | str = "") -> list[str]:
                 if nxt == start:
                     if total > best[0]:
                         best = (total, path)
-                elif order[nxt] > order[start] and nxt not in path:
-                    stack.append((nxt, [*path, nxt], total + length[nxt]))
+                elif order[nxt] > order[start] and to_node[nxt] not in nodes:
+                    stack.append((nxt, [*path, nxt], nodes | {to_node[nxt]}, total + length[nxt]))
     if not best[1]:
         raise TrackError(f"net {Path(net_file).name}: no closed loop of edges found")
     return best[1]

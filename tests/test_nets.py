@@ -6,6 +6,8 @@ The nets are plain XML in tests/nets/<name>/ built with netconvert (``cosim.trac
 * ``lane_ban``: lane 1 of edge e2 only is forbidden to passenger cars;
 * ``merge_loop``: 2 lanes of 3.5 m feed 1 lane of 4 m, then 2 lanes of 3 m, then 1 lane of 3.5 m, with SUMO's
   default ``spreadType="right"`` (the lanes' mean axis moves sideways where the count changes).
+* ``side_roads``: a rectangle loop with dead-end side roads, built with turnarounds in the test (the loop found
+  automatically must not detour down them).
 """
 
 from __future__ import annotations
@@ -124,6 +126,21 @@ def test_tracking_drives_three_laps_of_a_lane_count_change_on_the_road() -> None
     assert s["status"] == "ok"
     assert tr["laps"].max() >= 3.0
     assert s["offroad_events"] == 0 and tr["track_pos"].abs().max() < 1.0
+
+
+def test_found_loop_never_detours_down_a_dead_end(tmp_path: Path) -> None:
+    """Built as SUMO users build nets (netconvert's default turnarounds): the loop found passes each junction once."""
+    import sumolib
+
+    src = NETS / "side_roads"
+    net = tmp_path / "side_roads.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(src / "side_roads.nod.xml"), "-e",
+                    str(src / "side_roads.edg.xml"), "-o", str(net), "--offset.disable-normalization", "true"],
+                   check=True, capture_output=True)
+    track = load_track(net)
+    assert [p.edge for p in track.pieces if not p.internal] == ["ab", "bc", "cd", "da"]
+    assert track.length < 1000.0  # 900 m of edges plus the corners, not 1400 m with two U-turns
+    assert lateral_jump_per_metre(track) < MAX_LATERAL_JUMP_M_PER_M
 
 
 # ------------------------------------------------------------------------------------------ results
