@@ -285,6 +285,8 @@ def set_fields(data: dict, values: dict[str, Value], src: str) -> dict:
     new = copy.deepcopy(data)
     for path, v in values.items():
         parts = path.split(".")
+        if parts[0] == "vehicles" and len(parts) > 3:  # a vehicle id may hold dots: the key is the last part
+            parts = [parts[0], ".".join(parts[1:-1]), parts[-1]]
         section = parts[0]
         if section in ("ego", "traffic") and len(parts) in (2, 3):
             block = new.setdefault(section, {})

@@ -165,8 +165,30 @@ duration_s = 1.0
     assert got == sorted(product([25.0, 35.0, 45.0], [10.0, 12.0]))
     assert summary["scenario"].nunique() == 6
     # the swept value is the one driven: the ego starts at the swept speed
-    first = pd.read_parquet(next((tmp_path / "out" / "runs").glob("*speed_mps=12.0*/trace.parquet")))
+    run_id = summary.loc[summary["param.ego.speed_mps"] == 12.0, "run_id"].iloc[0]
+    first = pd.read_parquet(tmp_path / "out" / "runs" / run_id / "trace.parquet")
     assert first["speed"].iloc[0] == pytest.approx(12.0, abs=0.5)
+
+
+def test_a_sweep_reaches_a_vehicle_whose_id_has_dots(tmp_path: Path) -> None:
+    """Vehicle ids may hold '.': the path's last part is the key (vehicles.lead.1.speed_mps)."""
+    from cosim.batch import make_jobs, run_batch
+    from cosim.suites import load_suite
+
+    scn = _write(tmp_path, "dotted.toml", STOPPED_TARGET.replace('id = "target"', 'id = "lead.1"'))
+    suite = _write(tmp_path, "sw.toml", f"""
+scenarios = ["{scn}"]
+controllers = ["tracking"]
+seeds = [0]
+duration_s = 0.5
+[sweep]
+"vehicles.lead.1.ahead_m" = [30.0, 40.0]
+""")
+    s = load_suite(suite)
+    summary = run_batch(make_jobs(s.scenarios, s.controllers, s.seeds, duration_s=s.duration_s), tmp_path / "out",
+                        workers=1, progress=False)
+    assert (summary["status"] == "ok").all()
+    assert sorted(summary["param.vehicles.lead.1.ahead_m"]) == [30.0, 40.0]
 
 
 def test_a_bad_sweep_key_names_the_field(tmp_path: Path) -> None:
