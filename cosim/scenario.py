@@ -168,6 +168,15 @@ class NamedVehicle(_Frozen):
     keep_speed: bool = Field(default=True, description="hold speed_mps as its maximum (a slow or stopped car)")
     lane_change: bool = Field(default=False, description="may change lanes on its own")
 
+    @field_validator("id")
+    @classmethod
+    def _not_reserved(cls, v: str) -> str:
+        import re
+
+        if v == "ego" or re.fullmatch(r"bg[0-9]+", v):  # cosim.session.EGO_ID and its bg<k> ids
+            raise ValueError(f"{v!r} is reserved (the ego is 'ego', the background cars are bg0, bg1, ...)")
+        return v
+
 
 class EventSpec(_Frozen):
     vehicle: str = Field(description="id of a named vehicle")
@@ -213,6 +222,12 @@ SUMO_ALLOWED_OPTIONS: frozenset[str] = frozenset({
 _SUMO_VALUE = r"^-?[A-Za-z0-9_.+]+$"  # option values are numbers, booleans or keywords: no paths, no lists
 
 
+def _check_sumo_int(i: int, value: str) -> None:
+    """SUMO reads integer option values as 32-bit ints: a larger one stops SUMO at start (ValueError)."""
+    if value.lstrip("+-").isdigit() and abs(int(value)) > 2**31 - 1:
+        raise ValueError(f"[{i}]: value {value!r} is beyond SUMO's integer range (|value| <= 2147483647)")
+
+
 def check_sumo_options(options: list[str]) -> list[str]:
     """Refuse anything but ``--name [value]`` pairs of :data:`SUMO_ALLOWED_OPTIONS` (ValueError saying which)."""
     import re
@@ -229,6 +244,8 @@ def check_sumo_options(options: list[str]) -> list[str]:
                 )
             if eq and not re.fullmatch(_SUMO_VALUE, value):
                 raise ValueError(f"[{i}]: value {value!r} of {name} must be a number, boolean or keyword")
+            if eq:
+                _check_sumo_int(i, value)
             expect_option = bool(eq)
         else:
             if expect_option and i == 0:
@@ -237,6 +254,7 @@ def check_sumo_options(options: list[str]) -> list[str]:
                 raise ValueError(f"[{i}]: {tok!r} follows a value (expected --name)")
             if not re.fullmatch(_SUMO_VALUE, tok):
                 raise ValueError(f"[{i}]: value {tok!r} must be a number, boolean or keyword (no paths or lists)")
+            _check_sumo_int(i, tok)
             expect_option = True
     return options
 
@@ -299,6 +317,14 @@ class Scenario(_Frozen):
     def _finite(cls, v: float) -> float:
         if not math.isfinite(v):
             raise ValueError("must be finite")
+        return v
+
+    @field_validator("step_length_s")
+    @classmethod
+    def _whole_milliseconds(cls, v: float) -> float:
+        # SUMO's clock counts milliseconds: it would round any other step and run at another pace than the model
+        if v < 0.001 or abs(v * 1000.0 - round(v * 1000.0)) > 1e-6:
+            raise ValueError(f"{v} s is not a whole number of milliseconds (SUMO's time resolution, 0.001 s)")
         return v
 
     @model_validator(mode="after")

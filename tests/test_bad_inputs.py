@@ -78,6 +78,18 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     ("sumo_short_option.toml", "sumo.extra_options", ("'-c' is not allowed",), False),
     ("sumo_path_value.toml", "sumo.extra_options", ("'../x.xml'", "no paths"), False),
     ("sumo_positional.toml", "sumo.extra_options", ("'extra.rou.xml' is not an option",), False),
+    ("sumo_log_equals.toml", "sumo.extra_options", ("'--log' is not allowed",), False),
+    ("sumo_output_prefix.toml", "sumo.extra_options", ("'--output-prefix' is not allowed",), False),
+    ("sumo_one_string.toml", "sumo.extra_options", ("'--scale 1 --log x' is not allowed",), False),
+    ("sumo_abbreviation.toml", "sumo.extra_options", ("'--tripinfo' is not allowed",), False),
+    ("sumo_int_huge.toml", "sumo.extra_options", ("'99999999999'", "beyond SUMO's integer range"), True),
+    ("sumo_int_huge_equals.toml", "sumo.extra_options", ("'99999999999'", "beyond SUMO's integer range"), False),
+    # ids SUMO already uses
+    ("vehicle_id_ego.toml", "vehicles[0].id", ("'ego' is reserved",), True),
+    ("vehicle_id_background.toml", "vehicles[0].id", ("'bg3' is reserved",), False),
+    # steps SUMO's millisecond clock cannot hold
+    ("step_sub_millisecond.toml", "step_length_s", ("0.0005 s is not a whole number of milliseconds",), True),
+    ("step_tiny.toml", "step_length_s", ("not a whole number of milliseconds",), False),
     # values far beyond what SUMO or the model can hold
     ("density_huge.toml", "traffic.density_per_km", ("less than or equal to 1000", "1e+306"), True),
     ("speed_huge.toml", "ego.speed_mps", ("less than or equal to 100",), False),
