@@ -210,7 +210,8 @@ def safety_section(res: Results, d: Path) -> list[str]:
             except (ValueError, KeyError, FileNotFoundError):
                 continue
             if path.is_file():
-                impacts += pd.read_parquet(path)["rel_speed_mps"].astype(float).tolist()
+                with path.open("rb") as fh:  # a handle: pyarrow reads "exp:1/..." as a URI
+                    impacts += pd.read_parquet(fh)["rel_speed_mps"].astype(float).tolist()
         ttc = pd.to_numeric(g["min_ttc_s"], errors="coerce")
         ttc = ttc[ttc < 1e8]
         col = pd.to_numeric(g["collisions"], errors="coerce")

@@ -7,6 +7,7 @@ saying so), deterministic refusals recorded as ``error``, and Ray jobs that carr
 
 from __future__ import annotations
 
+import dataclasses
 import fcntl
 import json
 import os
@@ -19,6 +20,7 @@ import pandas as pd
 import pytest
 
 from cosim.batch import make_jobs, run_batch, run_dir
+from cosim.batch.jobs import job_inputs
 from cosim.batch.lock import LOCK_NAME
 from cosim.results import load
 
@@ -164,8 +166,10 @@ def test_ray_jobs_carry_their_inputs(tmp_path: Path) -> None:
                    'start_s_m = 50.0\n[traffic]\ncount = 3\n')
     jobs = make_jobs([str(scn)], ["tracking"], [0, 1])
     run_batch(jobs, tmp_path / "local", workers=1, progress=False)
+    # the driver reads the contents; then the files vanish, as on a worker node without a shared filesystem
+    carried = [dataclasses.replace(j, inputs=job_inputs(j)) for j in jobs]
     os.rename(folder, tmp_path / "moved")
-    s = run_batch(jobs, tmp_path / "ray", workers=2, backend="ray", progress=False)
+    s = run_batch(carried, tmp_path / "ray", workers=2, backend="ray", progress=False)
     assert (s["status"] == "ok").all(), s["error"].tolist()
     for j in jobs:
         a = pd.read_parquet(run_dir(tmp_path / "local", j) / "trace.parquet")

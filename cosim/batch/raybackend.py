@@ -71,7 +71,8 @@ class RayBackend:
             def inputs_ref(job: Job) -> Any:
                 key = (job.scenario, job.policy_path)
                 if key not in refs:
-                    refs[key] = ray.put(job_inputs(job))
+                    # contents read here (the driver's disk), or already carried by the job
+                    refs[key] = ray.put(job.inputs if job.inputs is not None else job_inputs(job))
                 return refs[key]
 
             pending = deque(jobs)
