@@ -31,9 +31,7 @@ import argparse
 import hashlib
 import json
 import math
-import os
 import re
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -310,17 +308,12 @@ def plain_xml(lay: Layout) -> tuple[str, str]:
 
 
 def _write_if_changed(path: Path, text: str) -> None:
+    from cosim.tracks import _write_atomic
+
     data = text.encode()
     if path.is_file() and path.read_bytes() == data:
         return
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    _write_atomic(path, data)
 
 
 _HEADER = re.compile(rb"<!-- generated on .*?-->\s*", re.DOTALL)
