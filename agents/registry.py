@@ -51,6 +51,9 @@ class ControllerContext:
     track: Track | None = None
     vehicle: VehicleParams | None = None
     """The ego's vehicle parameters (friction ``mu``, size); None = the defaults."""
+    scenario_target_speed_mps: float | None = None
+    """The ego's cruise speed as the scenario states it (``ego.target_speed_mps``, e.g. an NCAP test speed)
+    [m/s]; None when the scenario states none (``target_speed_mps`` is then the runner's default)."""
 
 
 Factory = Callable[[ControllerContext], Controller]

@@ -69,7 +69,9 @@ class SafetyParams:
     other vehicles, ``road_margin_m`` inside the road edges (for the ego's body), ``lat_horizon_s``,
     ``long_margin_m`` (longitudinal overlap that counts as beside), ``path_horizon_s`` (how far ahead a
     vehicle drifting into the ego's band counts as in its path). ``cruise_factor``: cruise speed as a share
-    of the lane speed limit. Lane choice (MOBIL-style, :class:`agents.safety.LaneChooser`): ``lane_gain_mps2``
+    of the lane speed limit. ``keep_speed`` in [0, 1]: the share of the speed-keeping floor (the envelope's
+    own acceleration as a lower bound, faded by the danger; 0 = the layer only bounds the fused command).
+    Lane choice (MOBIL-style, :class:`agents.safety.LaneChooser`): ``lane_gain_mps2``
     the acceleration gain that makes it leave the axis for a lane, ``lane_b_safe_mps2`` the braking it may
     impose on a new follower, ``lane_hold_s`` the time between changes. ``profile``: the curve speed profile.
     """
@@ -95,6 +97,7 @@ class SafetyParams:
     long_margin_m: float = 2.0
     path_horizon_s: float = 1.0
     cruise_factor: float = 1.0
+    keep_speed: float = 1.0
     lane_gain_mps2: float = 0.3
     lane_b_safe_mps2: float = 2.0
     lane_hold_s: float = 3.0
@@ -111,6 +114,8 @@ class SafetyParams:
         for name in ("rss_a_bmin", "rss_a_bmax", "idm_a_max", "idm_b", "lat_horizon_s", "cruise_factor"):
             if getattr(self, name) <= 0.0:
                 raise ValueError(f"SafetyParams.{name} must be > 0, got {getattr(self, name)!r}")
+        if self.keep_speed > 1.0:
+            raise ValueError(f"SafetyParams.keep_speed must be in [0, 1], got {self.keep_speed!r}")
         if self.ttc_crit_s >= self.ttc_warn_s:
             raise ValueError("SafetyParams.ttc_crit_s must be < ttc_warn_s")
         if not self.beta <= self.beta_max <= 1.0:
@@ -224,12 +229,12 @@ class ProfileTracking(PathTrackingController):
 
 
 def cruise_speed(ctx: ControllerContext, cruise_factor: float) -> float:
-    """The cruise speed [m/s]: the scenario's ``target_speed_mps`` when it states one, else ``cruise_factor``
-    times the lane speed limits (the profile caps it per edge). The runner's default target is 0.8 x the
-    mean limit; a context whose target differs from that carries the scenario's own."""
+    """The cruise speed [m/s]: the scenario's stated ``ego.target_speed_mps``
+    (``ctx.scenario_target_speed_mps``) when there is one, else ``cruise_factor`` times the lane speed
+    limits (the profile caps it per edge)."""
     assert ctx.track is not None
-    if abs(ctx.target_speed_mps - 0.8 * ctx.speed_limit_mps) > 1e-6:
-        return ctx.target_speed_mps
+    if ctx.scenario_target_speed_mps is not None:
+        return ctx.scenario_target_speed_mps
     return cruise_factor * ctx.track.max_speed_limit
 
 
@@ -238,6 +243,17 @@ def _profile_for(ctx: ControllerContext, params: SpeedProfileParams, cruise_fact
         raise ValueError("this controller needs the track (ControllerContext.track)")
     vehicle = ctx.vehicle or VehicleParams()
     return SpeedProfile(ctx.track, vehicle.mu, cruise_speed(ctx, cruise_factor), params), vehicle
+
+
+def speed_keeping_floor(fused: float, cap: float, danger: float, share: float) -> float:
+    """The speed-keeping floor [-] on the acceleration command: ``fused + share (1 - danger) [cap - fused]_+``.
+
+    ``cap`` is the envelope's command (IDM toward the profile speed ``min(limit, target, curve)`` behind
+    every vehicle in the path, the RSS barrier, the curve bound), so with no danger and ``share`` 1 the ego
+    drives at the envelope's acceleration (the pace IDM would keep); as the danger rises to 1 the floor
+    fades to the paper's fused command, which the envelope then only bounds from above.
+    """
+    return fused + share * (1.0 - min(max(danger, 0.0), 1.0)) * max(cap - fused, 0.0)
 
 
 @dataclass
@@ -370,7 +386,8 @@ class SafeFusionController:
         # (5) the safety layer
         a_cap = min(a_idm, lead.a_cbf, a_curve)
         accel_cap = accel_command(a_cap, v, self.vehicle, int(sensors.gear))
-        accel = min(cmd.accel, accel_cap)
+        accel_floor = speed_keeping_floor(cmd.accel, accel_cap, danger, p.keep_speed)
+        accel = min(max(cmd.accel, accel_floor), accel_cap)
         lo, hi = self._steer_box(ego, obs)
         steer = min(hi, max(lo, cmd.steer))
         # tau_p integrates its own previous value (as in apf_tracking): fed the capped command, the speed
@@ -381,7 +398,8 @@ class SafeFusionController:
             lead_ttc_s=min(ttc, 1e3), rss_d_min_m=lead.d_rss, a_idm_mps2=a_idm, a_cbf_mps2=min(lead.a_cbf, 1e3),
             a_curve_mps2=a_curve, a_cap_mps2=min(a_cap, 1e3), accel_cap=accel_cap, accel_fused=cmd.accel,
             accel_override=cmd.accel - accel, steer_lo=lo, steer_hi=hi, steer_fused=cmd.steer,
-            steer_override=steer - cmd.steer, safety_long=1.0 if accel < cmd.accel else 0.0,
+            steer_override=steer - cmd.steer, accel_floor=accel_floor,
+            safety_long=1.0 if accel != cmd.accel else 0.0,
             safety_lat=1.0 if steer != cmd.steer else 0.0, v_allowed_mps=v_allowed,
             target_speed_kmh=pc["target_speed_kmh"], e_ref_m=e_ref,
             invalid_input=max(comps.get("invalid_input", 0.0), lc.get("invalid_obs", 0.0), float(f.invalid)),

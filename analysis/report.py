@@ -221,7 +221,12 @@ def safety_section(res: Results, d: Path) -> list[str]:
 
         rows.append({
             "controller": ctrl, "runs": len(g), "runs with a collision": int((col > 0).sum()),
-            "collisions": int(col.sum()), "impact speed max [m/s]": max(impacts) if impacts else float("nan"),
+            "collisions": int(col.sum()),
+            "avoidable": int(pd.to_numeric(g["collisions_avoidable"], errors="coerce").sum())
+            if "collisions_avoidable" in g else -1,
+            "unavoidable": int(pd.to_numeric(g["collisions_unavoidable"], errors="coerce").sum())
+            if "collisions_unavoidable" in g else -1,
+            "impact speed max [m/s]": max(impacts) if impacts else float("nan"),
             "impact speed mean [m/s]": float(np.mean(impacts)) if impacts else float("nan"),
             "min TTC [s]": float(ttc.min()) if len(ttc) else float("nan"),
             "offroad events": int(pd.to_numeric(g["offroad_events"], errors="coerce").sum()),
@@ -233,7 +238,10 @@ def safety_section(res: Results, d: Path) -> list[str]:
     return ["## Safety per controller (all scenarios)", "",
             "Impact speed: the relative speed at each collision's first contact. Interventions: steps where a "
             "safety layer bounded the acceleration or the steering (fusion_safe; - for controllers without one); "
-            "largest override: the largest change it made to either command.", "",
+            "largest override: the largest change it made to either command. Avoidable / unavoidable "
+            "(cosim.avoidability): whether braking at the friction limit mu g after t_react = 0.1 s, from the "
+            "moment the partner entered the ego's path or braked in it, would have avoided the collision "
+            "(for a partner at constant speed: body gap > dv t_react + dv^2 / (2 mu g)); -1 = not recorded.", "",
             _md_table(pd.DataFrame(rows)), ""]
 
 

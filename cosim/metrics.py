@@ -105,6 +105,14 @@ for _m in (
            per_run=_num("impact_speed_max_mps"), report="safety"),
     *(Metric(f"collisions_{k}", f"collisions per run, contact {k}", per_run=_num(f"collisions_{k}"))
       for k in ("ego_front", "ego_rear", "side")),
+    # the runner's avoidability columns (cosim.avoidability): braking at mu g after t_react = 0.1 s
+    Metric("avoidable_collisions_per_run", "collisions per run that braking at the friction limit could avoid",
+           per_run=_num("collisions_avoidable"), report="safety"),
+    Metric("unavoidable_collisions_per_run", "collisions per run no braking could avoid (cut-in too close, "
+           "struck from behind)", per_run=_num("collisions_unavoidable"), report="safety"),
+    Metric("cut_ins_per_run", "vehicles per run that moved into the ego's path ahead", per_run=_num("cut_ins")),
+    Metric("cut_in_margin_min_m", "smallest cut-in gap minus the stopping distance dv t_react + dv^2/(2 mu g) [m]",
+           per_run=_num("cut_in_margin_min_m"), report="safety"),
     Metric("lat_dev_mean_m", "mean |lateral deviation| e [m]", lambda t: float(_abs_e(t).mean()), report="tracking"),
     Metric("lat_dev_rms_m", "RMS lateral deviation [m]",
            lambda t: float(math.sqrt(float((_abs_e(t) * _abs_e(t)).mean()))), report="tracking"),

@@ -19,6 +19,7 @@ from libsumo import TraCIException
 
 from agents.registry import ControllerContext, make_controller
 from cosim import rules
+from cosim.avoidability import AvoidabilityMonitor
 from cosim.collisions import collision_columns
 from cosim.dynamics import VehicleParams
 from cosim.metrics import summarize
@@ -93,7 +94,8 @@ def controller_context(scn: Scenario, policy_path: str | None = None) -> Control
     tr = load_track(scn.track, scn.loop_edges)
     target = scn.ego.target_speed_mps or 0.8 * tr.speed_limit
     vehicle = VehicleParams(**cast("dict[str, Any]", scn.ego.vehicle))
-    return ControllerContext(tr.speed_limit, target, scn.step_length_s, policy_path, track=tr, vehicle=vehicle)
+    return ControllerContext(tr.speed_limit, target, scn.step_length_s, policy_path, track=tr, vehicle=vehicle,
+                             scenario_target_speed_mps=scn.ego.target_speed_mps)
 
 
 def run_episode(
@@ -126,15 +128,18 @@ def run_episode(
     ctrl = make_controller(controller, controller_context(scn, policy_path))
     world = World(scn, seed=seed, requirements=ctrl.requirements, backend=backend, gui=gui)
     ctrl.reset(seed)
+    avoid = AvoidabilityMonitor(world.track, world.params, scn.step_length_s)
     rows: list[dict[str, object]] = []
     status, error = "ok", ""
     n_steps = int(round(scn.duration_s / scn.step_length_s))
     try:
         snap = world.reset()
         end = rules.EndTracker(RUN_END, scn.step_length_s)
+        avoid.observe(snap)
         for _ in range(n_steps):
             cmd = ctrl.act(snap.sensors)
             snap = world.step(cmd.steer, cmd.accel)
+            avoid.observe(snap)
             rows.append(_row(snap, cmd.components))
             if end.update(snap):
                 status = "lost"
@@ -151,6 +156,7 @@ def run_episode(
         wall_time_s=time.perf_counter() - t0, sumo_collision_reports=mon.sumo_reports, error=error,
     )
     summary.update(collision_columns(mon.collisions))
+    summary.update(avoid.columns())
     summary.update(param_columns(scn.params))
     trace.attrs.update(scenario=scn.name, seed=int(seed), params=dict(scn.params))  # Parquet metadata
     collisions = pd.DataFrame(

@@ -321,6 +321,8 @@ class SumoSession:
         if not self.ego_by_sumo:
             ts.vehicle.setSpeedMode(EGO_ID, 0)
             ts.vehicle.setLaneChangeMode(EGO_ID, 0)
+        elif scn.ego.target_speed_mps is not None:  # SUMO's driver keeps the scenario's stated ego speed too
+            ts.vehicle.setMaxSpeed(EGO_ID, scn.ego.target_speed_mps)
         for v in scn.vehicles:
             if v.keep_speed:
                 ts.vehicle.setSpeed(v.id, v.speed_mps)
