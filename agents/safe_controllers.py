@@ -37,6 +37,7 @@ from agents.safety import (
     accel_command,
     adaptive_weights,
     cbf_accel_bound,
+    cut_in_closing_limit,
     danger_level,
     ego_state,
     idm_acceleration,
@@ -62,8 +63,9 @@ OTHER_LENGTH_M = 4.5
 class SafetyParams:
     """Parameters of ``fusion_safe`` (units in the names; the sources of each law in :mod:`agents.safety`).
 
-    Fusion: ``alpha``, ``beta``, ``lam`` (the paper's 0.4 / 0.3 / 0.3), ``beta_max`` the APF weight at
-    danger 1. Danger: ``ttc_warn_s`` / ``ttc_crit_s`` and a gap ramp from the RSS distance down to ``idm_s0_m``.
+    Fusion: ``alpha``, ``beta``, ``lam`` at danger 0 (0.4 / 0.2 / 0.4, rounded from the tuning study's best
+    trial, ``agents/presets/fusion_safe_tuned.toml``; the paper's are 0.4 / 0.3 / 0.3), ``beta_max`` the APF
+    weight at danger 1. Danger: ``ttc_warn_s`` / ``ttc_crit_s`` and a gap ramp from the RSS distance down to ``idm_s0_m``.
     IDM: ``idm_a_max``, ``idm_b``, ``idm_T_s``, ``idm_s0_m``. RSS and its barrier: ``rss_rho_s``,
     ``rss_a_acc``, ``rss_a_bmin``, ``rss_a_bmax``, ``cbf_gamma`` [1/s]. Lane check: ``lat_margin_m`` beside
     other vehicles, ``road_margin_m`` inside the road edges (for the ego's body), ``lat_horizon_s``,
@@ -71,18 +73,24 @@ class SafetyParams:
     vehicle drifting into the ego's band counts as in its path). ``cruise_factor``: cruise speed as a share
     of the lane speed limit. ``keep_speed`` in [0, 1]: the share of the speed-keeping floor (the envelope's
     own acceleration as a lower bound, faded by the danger; 0 = the layer only bounds the fused command).
-    Lane choice (MOBIL-style, :class:`agents.safety.LaneChooser`): ``lane_gain_mps2``
+    Defensive passing (off by default: measured, it slows the ego in the cut-in tests without avoiding
+    the collisions there, which land too close to brake for): ``cut_in_decel_mps2`` (0 = off; e.g. 7) the
+    braking assumed against a slower vehicle ahead in the next lane cutting in (:func:`agents.safety.cut_in_closing_limit`, reaction ``rss_rho_s``), the
+    closing-speed excess shed with time constant ``cut_in_tau_s``. Lane band: the ego's centre is kept from
+    drifting beyond ``lane_width / 2 - lane_keep_margin_m`` of its lateral reference (a SUMO driver beside
+    sees a car whose centre crossed a lane line as in the next lane, and moves into the lane it left; a
+    margin of half a lane or more turns the band off). Lane choice (MOBIL-style, :class:`agents.safety.LaneChooser`): ``lane_gain_mps2``
     the acceleration gain that makes it leave the axis for a lane, ``lane_b_safe_mps2`` the braking it may
     impose on a new follower, ``lane_hold_s`` the time between changes. ``profile``: the curve speed profile.
     """
 
     alpha: float = 0.4
-    beta: float = 0.3
-    lam: float = 0.3
-    beta_max: float = 0.6
+    beta: float = 0.2
+    lam: float = 0.4
+    beta_max: float = 0.5
     ttc_warn_s: float = 4.0
     ttc_crit_s: float = 1.5
-    idm_a_max: float = 1.5
+    idm_a_max: float = 2.5
     idm_b: float = 3.0
     idm_T_s: float = 1.2
     idm_s0_m: float = 2.5
@@ -98,7 +106,10 @@ class SafetyParams:
     path_horizon_s: float = 1.0
     cruise_factor: float = 1.0
     keep_speed: float = 1.0
-    lane_gain_mps2: float = 0.3
+    cut_in_decel_mps2: float = 0.0
+    cut_in_tau_s: float = 1.0
+    lane_keep_margin_m: float = 0.5
+    lane_gain_mps2: float = 0.47
     lane_b_safe_mps2: float = 2.0
     lane_hold_s: float = 3.0
     profile: SpeedProfileParams = field(default_factory=SpeedProfileParams)
@@ -111,7 +122,8 @@ class SafetyParams:
                 continue
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"SafetyParams.{f.name} must be a finite number >= 0, got {value!r}")
-        for name in ("rss_a_bmin", "rss_a_bmax", "idm_a_max", "idm_b", "lat_horizon_s", "cruise_factor"):
+        for name in ("rss_a_bmin", "rss_a_bmax", "idm_a_max", "idm_b", "lat_horizon_s", "cruise_factor",
+                     "cut_in_tau_s"):
             if getattr(self, name) <= 0.0:
                 raise ValueError(f"SafetyParams.{name} must be > 0, got {getattr(self, name)!r}")
         if self.keep_speed > 1.0:
@@ -326,8 +338,29 @@ class SafeFusionController:
                                               p.rss_a_bmax)
         return out
 
+    def _defensive(self, ego: EgoState, obs: list[Obstacle]) -> float:
+        """The defensive-passing bound [m/s^2]: for every slower vehicle ahead in the next lane (not in the
+        path), ``a <= (v_o + dv_max(gap) - v) / cut_in_tau_s`` with :func:`cut_in_closing_limit`."""
+        p = self.params
+        if p.cut_in_decel_mps2 <= 0.0:
+            return math.inf
+        v = max(ego.v_s, 0.0)
+        next_lane = self._half_widths + p.lat_margin_m + self.track.lane_width
+        bound = math.inf
+        for ob in obs:
+            if ob.ds <= self._half_lengths or ob.v_s >= v or abs(ob.e - ego.e) > next_lane:
+                continue  # beside or behind, faster, or beyond the next lane
+            if in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s):
+                continue  # a lead: IDM and the barrier's
+            dv_max = cut_in_closing_limit(ob.gap, p.cut_in_decel_mps2, p.rss_rho_s)
+            bound = min(bound, (max(ob.v_s, 0.0) + dv_max - v) / p.cut_in_tau_s)
+        return bound
+
     # -- (5) the lane check
-    def _steer_box(self, ego: EgoState, obs: list[Obstacle]) -> tuple[float, float]:
+    def _steer_box(self, ego: EgoState, obs: list[Obstacle], e_ref: float = 0.0,
+                   lane_keep: bool = True) -> tuple[float, float]:
+        """The steering box [lo, hi]: on the road, clear of the vehicles beside, and (``lane_keep``) within
+        ``lane_width / 2 - lane_keep_margin_m`` of the reference ``e_ref`` [m] (only against drifting out)."""
         p, veh, tr = self.params, self.vehicle, self.track
         t = p.lat_horizon_s
         edge = 0.5 * tr.width_at(ego.s) - 0.5 * veh.width - p.road_margin_m
@@ -348,6 +381,11 @@ class SafeFusionController:
                 hi = min(hi, steer_to(ob.e + ob.v_e * t - clear))
             else:
                 lo = max(lo, steer_to(ob.e + ob.v_e * t + clear))
+        if lane_keep and lo <= hi:  # the lane band: do not drift out of the reference lane (never forced in)
+            band = 0.5 * tr.lane_width - p.lane_keep_margin_m
+            lo_b, hi_b = max(lo, steer_to(min(e_ref - band, ego.e))), min(hi, steer_to(max(e_ref + band, ego.e)))
+            if lo_b <= hi_b:
+                lo, hi = lo_b, hi_b
         if lo > hi:  # boxed in beside: keep to the road only
             lo, hi = lo_road, hi_road
         if lo > hi:  # the road itself cannot be held: steer as far back as possible
@@ -384,11 +422,12 @@ class SafeFusionController:
         cmd = fuse(lc["delta_l"], lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"],
                    FusionWeights(alpha, beta, lam))
         # (5) the safety layer
-        a_cap = min(a_idm, lead.a_cbf, a_curve)
+        a_def = self._defensive(ego, obs)
+        a_cap = min(a_idm, lead.a_cbf, a_curve, a_def)
         accel_cap = accel_command(a_cap, v, self.vehicle, int(sensors.gear))
         accel_floor = speed_keeping_floor(cmd.accel, accel_cap, danger, p.keep_speed)
         accel = min(max(cmd.accel, accel_floor), accel_cap)
-        lo, hi = self._steer_box(ego, obs)
+        lo, hi = self._steer_box(ego, obs, e_ref, lane_keep=self.params.lane_keep_margin_m < 0.5 * tr.lane_width)
         steer = min(hi, max(lo, cmd.steer))
         # tau_p integrates its own previous value (as in apf_tracking): fed the capped command, the speed
         # rule would follow the cap down and never ask for speed again
@@ -396,7 +435,7 @@ class SafeFusionController:
         comps.update(
             danger=danger, lead_gap_m=min(lead.gap, 1e3), lead_closing_mps=lead.closing,
             lead_ttc_s=min(ttc, 1e3), rss_d_min_m=lead.d_rss, a_idm_mps2=a_idm, a_cbf_mps2=min(lead.a_cbf, 1e3),
-            a_curve_mps2=a_curve, a_cap_mps2=min(a_cap, 1e3), accel_cap=accel_cap, accel_fused=cmd.accel,
+            a_curve_mps2=a_curve, a_defensive_mps2=min(a_def, 1e3), a_cap_mps2=min(a_cap, 1e3), accel_cap=accel_cap, accel_fused=cmd.accel,
             accel_override=cmd.accel - accel, steer_lo=lo, steer_hi=hi, steer_fused=cmd.steer,
             steer_override=steer - cmd.steer, accel_floor=accel_floor,
             safety_long=1.0 if accel != cmd.accel else 0.0,

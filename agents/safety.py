@@ -20,6 +20,10 @@ times half the road width); steering commands +1 = full left.
   filter ``min (a - a_ref)^2 s.t. a <= bound`` is a one-dimensional QP whose solution is the clip
   ``min(a_ref, bound)``: no solver is needed, and the lateral bounds below are box constraints on steering,
   so the two-input QP separates the same way.
+* **Defensive passing** (the stopping-distance rule turned into a speed bound): a slower vehicle ``gap``
+  ahead in the next lane could cut in at any moment; the closing speed on it is kept below the one from
+  which braking at ``decel`` after ``rho`` still avoids it, ``dv rho + dv^2/(2 decel) <= gap``
+  (:func:`cut_in_closing_limit`).
 * **Time-to-collision** ``TTC = gap / closing speed`` (closing > 0), the usual surrogate safety measure.
 * **Lane check**: the ego's lateral offset predicted ``horizon_s`` ahead for a steering command (kinematic
   bicycle, small angles), ``e(T) = e + v*T*sin(psi) + v*T^2/2 * (v*tan(delta)/L - v*kappa)``, must stay on
@@ -65,6 +69,14 @@ def idm_acceleration(v: float, v0: float, s: float | None, dv: float, *, a_max: 
         return a_max * free
     s_star = idm_desired_gap(max(v, 0.0), dv, s0, T, a_max, b)
     return a_max * (free - (s_star / max(s, 0.1)) ** 2)
+
+
+def cut_in_closing_limit(gap: float, decel: float, rho: float) -> float:
+    """The largest closing speed [m/s] on a vehicle ``gap`` [m] ahead in the next lane from which, should it
+    cut in now, braking at ``decel`` [m/s^2] after ``rho`` [s] still stops short of it (it at constant speed):
+    the root of ``dv rho + dv^2 / (2 decel) = gap``, ``dv = decel (sqrt(rho^2 + 2 gap / decel) - rho)``."""
+    g = max(gap, 0.0)
+    return decel * (math.sqrt(rho * rho + 2.0 * g / decel) - rho)
 
 
 def time_to_collision(gap: float, closing: float) -> float:

@@ -2,7 +2,8 @@
 
 A collision counts against a controller only when the situation left it the room to avoid it. For every
 other vehicle the :class:`AvoidabilityMonitor` watches, step by step, when it enters the ego's *path*
-(its body overlaps the ego's lateral band, in the track frame, centre ahead of the ego's) and when, in the
+(its body overlaps the ego's lateral band, in the track frame, and is not wholly behind the ego's: ahead or
+beside) and when, in the
 path, it starts to brake. Each such moment is an **onset** with the body gap ``g`` [m], the ego's speed
 ``v_e`` and the other's speed ``v_f`` along the track [m/s]:
 
@@ -23,9 +24,10 @@ For a partner at constant speed (``a_f = 0``) and closing speed ``dv = v_e - v_f
 stopping-distance rule ``g > dv t_react + dv^2 / (2 a_e)`` (the NCAP cut-in files' stated bound with
 ``t_react = 0``). A collision is **avoidable** when any onset of its partner's present stay in the ego's
 path was (there was a moment where braking at the limit would have sufficed), or when the partner has no
-onset (it was never ahead in the path: a contact the ego steered into); it is **unavoidable** when every
-onset failed, or when the partner struck the ego from behind (``ego_rear``: the follower's responsibility,
-as in RSS). Steering around is not credited: the criterion is braking only, so "unavoidable" is
+onset (it was never in the path: a contact the ego steered into); it is **unavoidable** when every onset
+failed (a cut-in landing too close or beside the ego), or when the partner struck the ego from behind
+(``ego_rear``, or a faster partner from behind that was never in the path: an overtaking car's side-swipe;
+the follower's responsibility, as in RSS). Steering around is not credited: the criterion is braking only, so "unavoidable" is
 conservative for a controller that could also swerve.
 
 Summary columns (:func:`AvoidabilityMonitor.columns`): ``collisions_avoidable``,
@@ -110,6 +112,7 @@ class _Watch:
     e: float
     v: float
     braking: bool
+    ds: float = 0.0
     onsets: list[Onset] = field(default_factory=list)
     speeds: list[tuple[float, float]] = field(default_factory=list)  # (time, v along) while in the path
 
@@ -125,6 +128,7 @@ class AvoidabilityMonitor:
         self.a_ego = min(vehicle.mu * GRAVITY, vehicle.max_brake_decel)
         self._watch: dict[str, _Watch] = {}
         self._e_ego: float | None = None
+        self._v_ego = 0.0
         self._in_contact: set[str] = set()
         self.cut_ins: list[Onset] = []
         self.verdicts: list[tuple[str, float, bool]] = []  # (partner, start time [s], avoidable)
@@ -141,8 +145,8 @@ class AvoidabilityMonitor:
         and this step's contacts (their ``gaps`` and ``partners``)."""
         e_prev = ego_e if self._e_ego is None else self._e_ego
         de_ego = ego_e - e_prev
-        self._e_ego = ego_e
-        half_w = 0.5 * self.vehicle.width
+        self._e_ego, self._v_ego = ego_e, ego_v_along
+        half_w, half_l = 0.5 * self.vehicle.width, 0.5 * self.vehicle.length
         seen = set()
         for k, vid in enumerate(nb.ids):
             gap = contact.gaps[k] if k < len(contact.gaps) else math.inf
@@ -152,7 +156,7 @@ class AvoidabilityMonitor:
             p = self.track.project(nb.x[k], nb.y[k], nb.yaw[k], s_hint=ego_s)
             ds = self.track.delta_s(ego_s, p.s)
             v = nb.speed[k] * math.cos(p.heading_error)
-            now = ds > 0.0 and abs(p.e - ego_e) < half_w + 0.5 * nb.width[k]
+            now = ds > -half_l - 0.5 * nb.length[k] and abs(p.e - ego_e) < half_w + 0.5 * nb.width[k]
             w = self._watch.get(vid)
             if w is None:
                 w = self._watch[vid] = _Watch(now, p.e, v, False)
@@ -172,7 +176,7 @@ class AvoidabilityMonitor:
                     w.onsets.append(Onset(time_s, "brake", gap, ego_v_along, v))
                 elif not now and vid not in contact.partners:
                     w.onsets, w.speeds = [], []  # left the path: a later entry is a new stay
-            w.in_path, w.e, w.v, w.braking = now, p.e, v, decel > BRAKE_ONSET_MPS2
+            w.in_path, w.e, w.v, w.braking, w.ds = now, p.e, v, decel > BRAKE_ONSET_MPS2, ds
             if w.onsets:
                 w.speeds.append((time_s, v))
         for vid in [v for v in self._watch if v not in seen]:
@@ -190,7 +194,8 @@ class AvoidabilityMonitor:
             return False
         w = self._watch.get(partner)
         if w is None or not w.onsets:
-            return True
+            # never in the path: the ego steered into it (avoidable), unless it came from behind, faster
+            return not (w is not None and w.ds < 0.0 and w.v > self._v_ego)
         v_end = w.speeds[-1][1] if w.speeds else w.v
         for o in w.onsets:
             if o.kind == "ego":

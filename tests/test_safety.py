@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 
 from agents.idm_stanley import pure_pursuit_steer, stanley_steer
-from agents.safe_controllers import DEFAULT_SAFETY, PresetError, load_preset, params_to_toml
+from agents.safe_controllers import DEFAULT_SAFETY, PresetError, load_preset, params_to_toml, speed_keeping_floor
 from agents.safety import (
     accel_command,
     adaptive_weights,
     cbf_accel_bound,
+    cut_in_closing_limit,
     danger_level,
     idm_acceleration,
     idm_desired_gap,
@@ -32,6 +33,25 @@ def test_rss_safe_distance_by_hand() -> None:
     assert rss_safe_distance(20.0, 15.0, 0.5, 2.0, 4.0, 8.0) == pytest.approx(51.3125)
     # a fast lead far outbrakes a standing ego: the bracket is negative, d_min = 0
     assert rss_safe_distance(0.0, 30.0, 0.5, 2.0, 4.0, 8.0) == 0.0
+
+
+def test_cut_in_closing_limit_by_hand() -> None:
+    # gap 10 m, braking 7 m/s^2 after 0.3 s: dv = 7 (sqrt(0.09 + 20/7) - 0.3) = 9.917071 m/s, and indeed
+    # 9.917071 * 0.3 + 9.917071^2 / 14 = 2.975121 + 7.024879 = 10 m
+    assert cut_in_closing_limit(10.0, 7.0, 0.3) == pytest.approx(9.917071, abs=1e-6)
+    dv = cut_in_closing_limit(10.0, 7.0, 0.3)
+    assert dv * 0.3 + dv * dv / 14.0 == pytest.approx(10.0)
+    assert cut_in_closing_limit(0.0, 7.0, 0.3) == 0.0
+    assert cut_in_closing_limit(-1.0, 7.0, 0.3) == 0.0
+
+
+def test_speed_keeping_floor_by_hand() -> None:
+    # fused 0.1, envelope 0.6, danger 0.25, share 1: 0.1 + 1 * 0.75 * 0.5 = 0.475
+    assert speed_keeping_floor(0.1, 0.6, 0.25, 1.0) == pytest.approx(0.475)
+    assert speed_keeping_floor(0.1, 0.6, 0.0, 1.0) == pytest.approx(0.6)  # no danger: the envelope's pace
+    assert speed_keeping_floor(0.1, 0.6, 1.0, 1.0) == pytest.approx(0.1)  # full danger: the paper's fusion
+    assert speed_keeping_floor(0.1, 0.6, 0.0, 0.0) == pytest.approx(0.1)  # share 0: bounds only
+    assert speed_keeping_floor(0.5, -0.2, 0.0, 1.0) == pytest.approx(0.5)  # never below the fused command
 
 
 def test_idm_by_hand() -> None:
