@@ -9,7 +9,13 @@ import numpy as np
 import pytest
 
 from agents.idm_stanley import pure_pursuit_steer, stanley_steer
-from agents.safe_controllers import DEFAULT_SAFETY, PresetError, load_preset, params_to_toml, speed_keeping_floor
+from agents.safe_controllers import (
+    DEFAULT_SAFETY,
+    PresetError,
+    load_preset,
+    params_to_toml,
+    speed_keeping_floor,
+)
 from agents.safety import (
     accel_command,
     adaptive_weights,
