@@ -40,6 +40,7 @@ from agents.safety import (
     cut_in_closing_limit,
     danger_level,
     ego_state,
+    friction_circle_decel,
     idm_acceleration,
     in_path,
     obstacles,
@@ -402,7 +403,7 @@ class SafeFusionController:
         obs = obstacles(sensors, tr, ego)
         v = max(ego.v_s, 0.0)
         point = self.profile.at(ego.s, ego.e, v)
-        v_allowed, a_curve = point.v_allowed, point.a_limit
+        v_allowed, a_curve = point.v_allowed, point.a_brake_only
         lead = self._leads(ego, obs, v_allowed)
         a_idm = min(self._idm(v, v_allowed, None, 0.0), lead.a_idm)
         e_ref = self.lanes.update(
@@ -427,6 +428,10 @@ class SafeFusionController:
         accel_cap = accel_command(a_cap, v, self.vehicle, int(sensors.gear))
         accel_floor = speed_keeping_floor(cmd.accel, accel_cap, danger, p.keep_speed)
         accel = min(max(cmd.accel, accel_floor), accel_cap)
+        # the friction circle: no braking beyond what the curve leaves (else the car slides out of it)
+        a_lat = v * v * abs(ego.kappa) / max(1.0 - ego.kappa * ego.e, 0.1)
+        brake_floor = accel_command(-friction_circle_decel(a_lat, self.vehicle.mu), v, self.vehicle, int(sensors.gear))
+        accel = max(accel, brake_floor)
         lo, hi = self._steer_box(ego, obs, e_ref, lane_keep=self.params.lane_keep_margin_m < 0.5 * tr.lane_width)
         steer = min(hi, max(lo, cmd.steer))
         # tau_p integrates its own previous value (as in apf_tracking): fed the capped command, the speed
@@ -437,7 +442,7 @@ class SafeFusionController:
             lead_ttc_s=min(ttc, 1e3), rss_d_min_m=lead.d_rss, a_idm_mps2=a_idm, a_cbf_mps2=min(lead.a_cbf, 1e3),
             a_curve_mps2=a_curve, a_defensive_mps2=min(a_def, 1e3), a_cap_mps2=min(a_cap, 1e3), accel_cap=accel_cap, accel_fused=cmd.accel,
             accel_override=cmd.accel - accel, steer_lo=lo, steer_hi=hi, steer_fused=cmd.steer,
-            steer_override=steer - cmd.steer, accel_floor=accel_floor,
+            steer_override=steer - cmd.steer, accel_floor=accel_floor, brake_floor=brake_floor,
             safety_long=1.0 if accel != cmd.accel else 0.0,
             safety_lat=1.0 if steer != cmd.steer else 0.0, v_allowed_mps=v_allowed,
             target_speed_kmh=pc["target_speed_kmh"], e_ref_m=e_ref,

@@ -24,6 +24,9 @@ times half the road width); steering commands +1 = full left.
   ahead in the next lane could cut in at any moment; the closing speed on it is kept below the one from
   which braking at ``decel`` after ``rho`` still avoids it, ``dv rho + dv^2/(2 decel) <= gap``
   (:func:`cut_in_closing_limit`).
+* **Friction circle** (Kamm): in a curve needing the lateral acceleration ``a_lat = v^2 kappa`` the brakes
+  may use only ``sqrt((mu g)^2 - a_lat^2)`` (:func:`friction_circle_decel`); every braking command is held
+  to it, so braking in a curve never takes the steering away.
 * **Time-to-collision** ``TTC = gap / closing speed`` (closing > 0), the usual surrogate safety measure.
 * **Lane check**: the ego's lateral offset predicted ``horizon_s`` ahead for a steering command (kinematic
   bicycle, small angles), ``e(T) = e + v*T*sin(psi) + v*T^2/2 * (v*tan(delta)/L - v*kappa)``, must stay on
@@ -77,6 +80,14 @@ def cut_in_closing_limit(gap: float, decel: float, rho: float) -> float:
     the root of ``dv rho + dv^2 / (2 decel) = gap``, ``dv = decel (sqrt(rho^2 + 2 gap / decel) - rho)``."""
     g = max(gap, 0.0)
     return decel * (math.sqrt(rho * rho + 2.0 * g / decel) - rho)
+
+
+def friction_circle_decel(a_lat: float, mu: float, floor_share: float = 0.2) -> float:
+    """The deceleration [m/s^2] the tyres can give beside the lateral acceleration ``a_lat`` [m/s^2] a curve
+    needs (Kamm's friction circle, as :mod:`cosim.dynamics` grants it): ``sqrt((mu g)^2 - a_lat^2)``, at least
+    ``floor_share * mu g``. Braking harder takes the lateral force the curve needs: the car slides out."""
+    cap = mu * GRAVITY
+    return max(math.sqrt(max(cap * cap - a_lat * a_lat, 0.0)), floor_share * cap)
 
 
 def time_to_collision(gap: float, closing: float) -> float:

@@ -94,11 +94,17 @@ def smoothed_curvature(track: Track, window_m: float) -> np.ndarray:
 @dataclass(frozen=True, slots=True)
 class ProfilePoint:
     """The profile at the ego: ``v_allowed`` [m/s] (the backward pass), ``v_here`` [m/s] (v_max at the ego),
-    ``a_limit`` [m/s^2] (the acceleration bound of :meth:`SpeedProfile.accel_limit`)."""
+    ``a_limit`` [m/s^2] (the acceleration bound of :meth:`SpeedProfile.accel_limit`), ``a_brake_only``
+    [m/s^2]: ``k_speed (v_allowed - v)``, and at most ``req`` when ``req`` < 0 (``req``: the constant
+    acceleration that reaches every point ahead at its v_max). The same braking for the corners ahead, but
+    no bound on accelerating below ``v_allowed``: ``a_limit``'s ``req`` > 0 also caps the acceleration
+    toward a far point as if the ego had to arrive there accelerating all the way, while ``v_allowed``
+    already keeps the braking distance (``fusion_safe`` uses this one)."""
 
     v_allowed: float
     v_here: float
     a_limit: float
+    a_brake_only: float = math.inf
 
 
 class SpeedProfile:
@@ -177,7 +183,9 @@ class SpeedProfile:
         v_allowed = float(np.min(np.sqrt(ahead * ahead + self._two_a_off)))
         v_here = float(ahead[0])
         req = float(np.min((ahead[1:] ** 2 - v * v) / (2.0 * self._offsets[1:])))
-        point = ProfilePoint(v_allowed, v_here, min(self.params.k_speed * (v_here - v), req))
+        k = self.params.k_speed
+        a_brake_only = min(k * (v_allowed - v), req) if req < 0.0 else k * (v_allowed - v)
+        point = ProfilePoint(v_allowed, v_here, min(k * (v_here - v), req), a_brake_only)
         self._last = (key, point)
         return point
 

@@ -22,13 +22,19 @@ import argparse
 import os
 import shutil
 import sys
-from dataclasses import fields, replace
+from dataclasses import asdict, fields, replace
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
-from agents.safe_controllers import DEFAULT_SAFETY, SafetyParams, params_to_toml, register_presets
+from agents.safe_controllers import (
+    DEFAULT_SAFETY,
+    SafetyParams,
+    params_from_dict,
+    params_to_toml,
+    register_presets,
+)
 from cosim.batch import Job, make_jobs, run_batch
 from cosim.suites import load_suite, parse_seeds
 
@@ -124,11 +130,22 @@ def open_study(out: Path, sampler_seed: int = 0, create: bool = True) -> Any:
     return optuna.load_study(study_name=STUDY_NAME, storage=storage, sampler=sampler)
 
 
+LEGACY_BASE = replace(DEFAULT_SAFETY, idm_a_max=1.5)
+"""The parameters a study stored without its base was run on (``fusion_safe``'s defaults of that time,
+for the parameters :data:`SPACE` does not sample): the shipped ``fusion_safe_tuned`` study."""
+
+
+def study_base(study: Any) -> SafetyParams:
+    """The parameters the study's trials start from (stored as the study's ``base``; else the legacy one)."""
+    stored = study.user_attrs.get("base")
+    return params_from_dict(stored, "study.db: base") if stored else LEGACY_BASE
+
+
 def preset_from_study(out: Path, name: str = "fusion_safe_tuned") -> str:
     """The preset file's text for the study's best trial (a function of the stored study alone)."""
     study = open_study(out, create=False)
     best = study.best_trial
-    params = params_from_trial(dict(best.params))
+    params = params_from_trial(dict(best.params), study_base(study))
     return params_to_toml(name, params, f"fusion_safe tuned by cosim tune (trial {best.number}, cost "
                           f"{best.value:.3f})", {"study": "study.db", "trial": best.number})
 
@@ -143,14 +160,17 @@ def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: lis
     import optuna
 
     if not study.trials:  # the first trial is fusion_safe's defaults: tuning starts from them
+        base = asdict(DEFAULT_SAFETY)
+        study.set_user_attr("base", base)
         study.enqueue_trial(defaults_as_trial())
+    base_params = study_base(study)
     done = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
     for t in study.trials:  # a trial interrupted mid-run is re-asked, not left RUNNING
         if t.state == optuna.trial.TrialState.RUNNING:
             study.tell(t.number, state=optuna.trial.TrialState.FAIL)
     while len(done) < trials:
         trial = study.ask({k: optuna.distributions.FloatDistribution(lo, hi) for k, (lo, hi) in SPACE.items()})
-        params = params_from_trial(dict(trial.params))
+        params = params_from_trial(dict(trial.params), base_params)
         tname = f"tune_trial_{trial.number}"
         path = out / "trials" / f"{tname}.toml"
         path.write_text(params_to_toml(tname, params, f"cosim tune trial {trial.number}"), encoding="utf-8")

@@ -22,6 +22,7 @@ from agents.safety import (
     cbf_accel_bound,
     cut_in_closing_limit,
     danger_level,
+    friction_circle_decel,
     idm_acceleration,
     idm_desired_gap,
     rss_safe_distance,
@@ -49,6 +50,13 @@ def test_cut_in_closing_limit_by_hand() -> None:
     assert dv * 0.3 + dv * dv / 14.0 == pytest.approx(10.0)
     assert cut_in_closing_limit(0.0, 7.0, 0.3) == 0.0
     assert cut_in_closing_limit(-1.0, 7.0, 0.3) == 0.0
+
+
+def test_friction_circle_decel_by_hand() -> None:
+    # a curve needing 6 m/s^2 at mu 1: sqrt(9.81^2 - 6^2) = sqrt(96.2361 - 36) = 7.761192 m/s^2 left to brake
+    assert friction_circle_decel(6.0, 1.0) == pytest.approx(7.761192, abs=1e-6)
+    assert friction_circle_decel(0.0, 0.5) == pytest.approx(4.905)  # straight: all of mu g
+    assert friction_circle_decel(12.0, 1.0) == pytest.approx(0.2 * 9.81)  # beyond the limit: the floor
 
 
 def test_speed_keeping_floor_by_hand() -> None:
@@ -194,6 +202,15 @@ def test_accel_limit_brakes_for_the_corner_ahead() -> None:
     assert a <= (v_corner ** 2 - 25.0 ** 2) / (2 * 51.0) + 1e-6
     a_free, _ = prof.accel_limit(20.0, 0.0, 20.0)
     assert a_free > 0.0
+    # fusion_safe's bound brakes the same when a corner requires it ...
+    near = prof.at(150.0, 0.0, 25.0)
+    assert near.a_brake_only <= (v_corner ** 2 - 25.0 ** 2) / (2 * 51.0) + 1e-6
+    # ... but far from it only pulls toward v_allowed: k_speed (v_allowed - v), here 1.5 * (30 - 10) = 30,
+    # where a_limit also caps the acceleration toward the far corner as if accelerating all the way to it
+    far = SpeedProfile(_square_track(300.0), params=SpeedProfileParams(a_brake_mps2=3.0)).at(100.0, 0.0, 10.0)
+    assert far.v_allowed == pytest.approx(30.0)
+    assert far.a_brake_only == pytest.approx(1.5 * (30.0 - 10.0))
+    assert far.a_limit < far.a_brake_only
 
 
 # ------------------------------------------------------------------------------------------ presets

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from pathlib import Path
 
 import pytest
@@ -33,7 +34,10 @@ def test_tuned_preset_is_reproducible_from_its_study_and_the_study_resumes(tiny_
     assert name == "fusion_safe_tuned"
     assert params == params_from_trial(study.best_trial.params)
     # the first trial is fusion_safe's defaults
-    assert params_from_trial(study.trials[0].params) == DEFAULT_SAFETY
+    # (the weights pass through a normalisation: lam = 1 - alpha - beta is 0.4 to within a rounding step)
+    first = asdict(params_from_trial(study.trials[0].params))
+    assert first.pop("profile") == asdict(DEFAULT_SAFETY.profile)
+    assert first == pytest.approx({k: v for k, v in asdict(DEFAULT_SAFETY).items() if k != "profile"}, abs=1e-12)
     first = [(t.number, t.value, dict(t.params)) for t in study.trials]
     assert len(first) == 2 and all(v is not None for _, v, _ in first)
     # resume: one more trial, the first two kept as they were
