@@ -33,28 +33,33 @@ def _number(text: str, kind: type[int] | type[float]) -> float:
     return v
 
 
+def _bounded(text: str, kind: type[int] | type[float], lo: float, hi: float | None = None,
+             lo_open: bool = False) -> float:
+    """``text`` as ``kind``, refused unless ``lo <= v <= hi`` (``lo < v`` when ``lo_open``; no upper bound when
+    ``hi`` is None)."""
+    v = _number(text, kind)
+    if (v <= lo if lo_open else v < lo) or (hi is not None and v > hi):
+        def fmt(x: float) -> str:
+            return str(x) if isinstance(x, int) else f"{x:g}"
+        rule = (f"in {'(' if lo_open else '['}{fmt(lo)}, {fmt(hi)}]" if hi is not None
+                else f"{'>' if lo_open else '>='} {fmt(lo)}")
+        raise argparse.ArgumentTypeError(f"must be {rule} (got {text!r})")
+    return v
+
+
 def positive_float(text: str) -> float:
     """A finite number > 0."""
-    v = float(_number(text, float))
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"must be > 0 (got {text!r})")
-    return v
+    return float(_bounded(text, float, 0.0, lo_open=True))
 
 
 def nonneg_float(text: str) -> float:
     """A finite number >= 0."""
-    v = float(_number(text, float))
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0 (got {text!r})")
-    return v
+    return float(_bounded(text, float, 0.0))
 
 
 def unit_float(text: str) -> float:
     """A number in [0, 1] (a probability, a noise scale)."""
-    v = float(_number(text, float))
-    if not 0.0 <= v <= 1.0:
-        raise argparse.ArgumentTypeError(f"must be in [0, 1] (got {text!r})")
-    return v
+    return float(_bounded(text, float, 0.0, 1.0))
 
 
 def duration(text: str) -> float:
@@ -67,31 +72,19 @@ def duration(text: str) -> float:
 
 def positive_int(text: str) -> int:
     """An integer >= 1."""
-    v = int(_number(text, int))
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1 (got {text!r})")
-    return v
+    return int(_bounded(text, int, 1))
 
 
 def nonneg_int(text: str) -> int:
     """An integer >= 0."""
-    v = int(_number(text, int))
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0 (got {text!r})")
-    return v
+    return int(_bounded(text, int, 0))
 
 
 def seed(text: str) -> int:
     """A SUMO / traffic seed in [0, 2**31 - 1]."""
-    v = int(_number(text, int))
-    if not 0 <= v <= MAX_SEED:
-        raise argparse.ArgumentTypeError(f"must be in [0, {MAX_SEED}] (got {text!r})")
-    return v
+    return int(_bounded(text, int, 0, MAX_SEED))
 
 
 def threads(text: str) -> int:
     """A thread or worker count in [1, 256]."""
-    v = positive_int(text)
-    if v > 256:
-        raise argparse.ArgumentTypeError(f"must be at most 256 (got {text!r})")
-    return v
+    return int(_bounded(text, int, 1, 256))

@@ -133,7 +133,7 @@ ARG_CASES: list[tuple[str, tuple[str, ...], tuple[str, ...]]] = [
     ("train_unknown_ddpg_key", ("train", "--ddpg", '{"colour": 1}'), ("unknown DDPGConfig keys", "colour")),
     ("train_huge_layers", ("train", "--ddpg", '{"hidden": [60000, 60000]}'), ("hidden", "4096")),
     ("train_log_every_zero", ("train", "--log-every", "0"), ("--log-every", ">= 1")),
-    ("train_zero_threads", ("train", "--num-threads", "0"), ("--num-threads", ">= 1")),
+    ("train_zero_threads", ("train", "--num-threads", "0"), ("--num-threads", "in [1, 256]")),
     ("train_brake_prob", ("train", "--brake-prob", "2"), ("--brake-prob", "[0, 1]")),
 ]
 
