@@ -322,8 +322,9 @@ class SafeFusionController:
         p = self.params
         out = _Lead()
         for ob in obs:
-            if ob.ds <= 0.0 or not in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s):
-                continue
+            if ob.ds <= self._half_lengths or not in_path(ob, ego, self._half_widths, p.lat_margin_m,
+                                                         p.path_horizon_s, self.lanes.e_ref):
+                continue  # beside (bodies overlapping lengthwise: braking cannot help, the lane check's) or not in the path
             v = max(ego.v_s, 0.0)
             closing = v - ob.v_s
             gap = max(ob.gap, 0.0)
@@ -351,7 +352,7 @@ class SafeFusionController:
         for ob in obs:
             if ob.ds <= self._half_lengths or ob.v_s >= v or abs(ob.e - ego.e) > next_lane:
                 continue  # beside or behind, faster, or beyond the next lane
-            if in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s):
+            if in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s, self.lanes.e_ref):
                 continue  # a lead: IDM and the barrier's
             dv_max = cut_in_closing_limit(ob.gap, p.cut_in_decel_mps2, p.rss_rho_s)
             bound = min(bound, (max(ob.v_s, 0.0) + dv_max - v) / p.cut_in_tau_s)

@@ -25,7 +25,7 @@ times half the road width); steering commands +1 = full left.
   which braking at ``decel`` after ``rho`` still avoids it, ``dv rho + dv^2/(2 decel) <= gap``
   (:func:`cut_in_closing_limit`).
 * **Friction circle** (Kamm): in a curve needing the lateral acceleration ``a_lat = v^2 kappa`` the brakes
-  may use only ``sqrt((mu g)^2 - a_lat^2)`` (:func:`friction_circle_decel`); every braking command is held
+  may use only ``sqrt((mu g)^2 - (1.25 a_lat)^2)`` (:func:`friction_circle_decel`, a 25 % lateral reserve); every braking command is held
   to it, so braking in a curve never takes the steering away.
 * **Time-to-collision** ``TTC = gap / closing speed`` (closing > 0), the usual surrogate safety measure.
 * **Lane check**: the ego's lateral offset predicted ``horizon_s`` ahead for a steering command (kinematic
@@ -82,12 +82,14 @@ def cut_in_closing_limit(gap: float, decel: float, rho: float) -> float:
     return decel * (math.sqrt(rho * rho + 2.0 * g / decel) - rho)
 
 
-def friction_circle_decel(a_lat: float, mu: float, floor_share: float = 0.2) -> float:
+def friction_circle_decel(a_lat: float, mu: float, reserve: float = 1.25, floor_share: float = 0.2) -> float:
     """The deceleration [m/s^2] the tyres can give beside the lateral acceleration ``a_lat`` [m/s^2] a curve
-    needs (Kamm's friction circle, as :mod:`cosim.dynamics` grants it): ``sqrt((mu g)^2 - a_lat^2)``, at least
+    needs (Kamm's friction circle, as :mod:`cosim.dynamics` grants it), keeping ``reserve`` times that
+    lateral need for steering (load transfer, corrections): ``sqrt((mu g)^2 - (reserve a_lat)^2)``, at least
     ``floor_share * mu g``. Braking harder takes the lateral force the curve needs: the car slides out."""
     cap = mu * GRAVITY
-    return max(math.sqrt(max(cap * cap - a_lat * a_lat, 0.0)), floor_share * cap)
+    need = reserve * a_lat
+    return max(math.sqrt(max(cap * cap - need * need, 0.0)), floor_share * cap)
 
 
 def time_to_collision(gap: float, closing: float) -> float:
@@ -253,13 +255,17 @@ def obstacles(sensors: TorcsSensors, track: Track, ego: EgoState) -> list[Obstac
     return out
 
 
-def in_path(ob: Obstacle, ego: EgoState, half_widths: float, lat_margin: float, horizon_s: float) -> bool:
+def in_path(ob: Obstacle, ego: EgoState, half_widths: float, lat_margin: float, horizon_s: float,
+            e_ref: float | None = None) -> bool:
     """Whether the vehicle overlaps the ego's lateral band now or within ``horizon_s`` [s] (both move
-    sideways at their present rates, the ego's rate counted only toward the vehicle)."""
+    sideways at their present rates, the ego's rate counted only toward the vehicle, and, when the ego is
+    moving toward its lateral reference ``e_ref`` [m] (a lane change), only as far as that reference)."""
     reach = half_widths + lat_margin
     for t in (0.0, 0.5 * horizon_s, horizon_s):
         e_o = ob.e + ob.v_e * t
         toward = ego.v_e * t if (ego.v_e > 0.0) == (e_o > ego.e) else 0.0
+        if e_ref is not None and (e_ref - ego.e) * toward > 0.0:  # heading for the reference: it stops there
+            toward = math.copysign(min(abs(toward), abs(e_ref - ego.e)), toward)
         if abs(e_o - (ego.e + toward)) < reach:
             return True
     return False

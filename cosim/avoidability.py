@@ -2,8 +2,8 @@
 
 A collision counts against a controller only when the situation left it the room to avoid it. For every
 other vehicle the :class:`AvoidabilityMonitor` watches, step by step, when it enters the ego's *path*
-(its body overlaps the ego's lateral band, in the track frame, and is not wholly behind the ego's: ahead or
-beside) and when, in the
+(its body overlaps the ego's lateral band widened by :data:`PATH_MARGIN_M`, in the track frame, and is not
+wholly behind the ego's: ahead or beside) and when, in the
 path, it starts to brake. Each such moment is an **onset** with the body gap ``g`` [m], the ego's speed
 ``v_e`` and the other's speed ``v_f`` along the track [m/s]:
 
@@ -54,6 +54,9 @@ REACTION_S = 0.1
 """The reaction time t_react of the criterion [s]: one control step (a command acts on the next step)."""
 RANGE_M = 80.0
 """Vehicles within this body gap [m] are watched (beyond it nothing is unavoidable at road speeds)."""
+PATH_MARGIN_M = 0.2
+"""Lateral clearance [m] below which a vehicle counts as in the ego's path (bodies within it: a contact
+follows from the least yaw or drift)."""
 BRAKE_ONSET_MPS2 = 2.0
 """A vehicle in the path that decelerates harder than this [m/s^2] (after not doing so) makes a brake onset."""
 
@@ -156,7 +159,7 @@ class AvoidabilityMonitor:
             p = self.track.project(nb.x[k], nb.y[k], nb.yaw[k], s_hint=ego_s)
             ds = self.track.delta_s(ego_s, p.s)
             v = nb.speed[k] * math.cos(p.heading_error)
-            now = ds > -half_l - 0.5 * nb.length[k] and abs(p.e - ego_e) < half_w + 0.5 * nb.width[k]
+            now = ds > -half_l - 0.5 * nb.length[k] and abs(p.e - ego_e) < half_w + 0.5 * nb.width[k] + PATH_MARGIN_M
             w = self._watch.get(vid)
             if w is None:
                 w = self._watch[vid] = _Watch(now, p.e, v, False)

@@ -17,6 +17,8 @@ from agents.safe_controllers import (
     speed_keeping_floor,
 )
 from agents.safety import (
+    EgoState,
+    Obstacle,
     accel_command,
     adaptive_weights,
     cbf_accel_bound,
@@ -25,6 +27,7 @@ from agents.safety import (
     friction_circle_decel,
     idm_acceleration,
     idm_desired_gap,
+    in_path,
     rss_safe_distance,
     steer_for_offset,
     time_to_collision,
@@ -52,9 +55,22 @@ def test_cut_in_closing_limit_by_hand() -> None:
     assert cut_in_closing_limit(-1.0, 7.0, 0.3) == 0.0
 
 
+def test_in_path_stops_the_ego_at_its_lane_reference() -> None:
+    # the ego at e = +1 m moving right at 2.7 m/s (a lane change to the axis); a car at e = -3.3 m ahead.
+    # Extrapolated for 1 s the ego would be at -1.7 m, 1.6 m from the car (< 1.8 + 0.4): in the path; but it
+    # stops at its reference e_ref = 0, 3.3 m from the car: not in the path
+    ego = EgoState(s=0.0, e=1.0, psi=0.0, v_s=23.0, v_e=-2.7, speed=23.2, kappa=0.0)
+    car = Obstacle(ds=10.0, e=-3.3, gap=5.5, v_s=15.0, v_e=0.0)
+    assert in_path(car, ego, 1.8, 0.4, 1.0)
+    assert not in_path(car, ego, 1.8, 0.4, 1.0, e_ref=0.0)
+    assert in_path(car, ego, 1.8, 0.4, 1.0, e_ref=-3.3)  # changing into its lane: in the path
+
+
 def test_friction_circle_decel_by_hand() -> None:
-    # a curve needing 6 m/s^2 at mu 1: sqrt(9.81^2 - 6^2) = sqrt(96.2361 - 36) = 7.761192 m/s^2 left to brake
-    assert friction_circle_decel(6.0, 1.0) == pytest.approx(7.761192, abs=1e-6)
+    # a curve needing 6 m/s^2 at mu 1, with the 25 % reserve: sqrt(9.81^2 - 7.5^2) = sqrt(96.2361 - 56.25)
+    # = 6.323456 m/s^2 left to brake; without a reserve sqrt(96.2361 - 36) = 7.761192
+    assert friction_circle_decel(6.0, 1.0) == pytest.approx(6.323456, abs=1e-6)
+    assert friction_circle_decel(6.0, 1.0, reserve=1.0) == pytest.approx(7.761192, abs=1e-6)
     assert friction_circle_decel(0.0, 0.5) == pytest.approx(4.905)  # straight: all of mu g
     assert friction_circle_decel(12.0, 1.0) == pytest.approx(0.2 * 9.81)  # beyond the limit: the floor
 
