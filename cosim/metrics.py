@@ -111,8 +111,9 @@ for _m in (
     Metric("unavoidable_collisions_per_run", "collisions per run no braking could avoid (cut-in too close, "
            "struck from behind)", per_run=_num("collisions_unavoidable"), report="safety"),
     Metric("cut_ins_per_run", "vehicles per run that moved into the ego's path ahead", per_run=_num("cut_ins")),
+    # (the summary column of that name; a batch drops it when no run had a cut-in, then it is NaN)
     Metric("cut_in_margin_min_m", "smallest cut-in gap minus the stopping distance dv t_react + dv^2/(2 mu g) [m]",
-           per_run=_num("cut_in_margin_min_m"), report="safety"),
+           report="safety"),
     Metric("lat_dev_mean_m", "mean |lateral deviation| e [m]", lambda t: float(_abs_e(t).mean()), report="tracking"),
     Metric("lat_dev_rms_m", "RMS lateral deviation [m]",
            lambda t: float(math.sqrt(float((_abs_e(t) * _abs_e(t)).mean()))), report="tracking"),
