@@ -346,7 +346,8 @@ def evaluate_set(policy: Any, cfg: TrainConfig, scenarios: list[Scenario], set_n
     """Greedy episodes on each scenario of a set: per-track rows and the set's aggregate.
 
     Aggregate: ``completion`` (share of tracks with a clean lap), ``speed_mean_mps``, ``speed_share``
-    (mean over tracks of mean speed / the track's friction-limited lap speed), ``offroad`` (share).
+    (mean over tracks of mean speed / the track's friction-limited lap speed), ``speed_share_min`` (the lowest
+    track's), ``offroad_share``.
     """
     rows = []
     for scn in scenarios:
@@ -357,7 +358,8 @@ def evaluate_set(policy: Any, cfg: TrainConfig, scenarios: list[Scenario], set_n
     df = pd.DataFrame(rows)
     agg = {"set": set_name, "n_tracks": len(rows), "completion": float(df["clean_lap"].mean()),
            "speed_mean_mps": float(df["eval_speed_mean_mps"].mean()), "speed_share": float(df["speed_share"].mean()),
-           "offroad_share": float(df["eval_offroad"].mean()), "laps_mean": float(df["eval_laps"].mean())}
+           "speed_share_min": float(df["speed_share"].min()), "offroad_share": float(df["eval_offroad"].mean()),
+           "laps_mean": float(df["eval_laps"].mean())}
     return rows, agg
 
 

@@ -153,3 +153,33 @@ def test_lap_metrics_first_lap_before_offroad() -> None:
     t2 = t.assign(offroad=[False, True, False, False, False])
     m2 = lap_metrics(t2)
     assert not m2["clean_lap"] and m2["speed_mps"] == pytest.approx(10.0)
+
+
+def test_mirrored_observation_is_the_mirrored_drive() -> None:
+    """DAgger's mirror augmentation (agents.imitation.mirrored) against the real sensors: on the oval's
+    straight, the car started 0.6 m right of the axis and steering right sees the mirror image of the car
+    started 0.6 m left steering left (angle, trackPos, speedY, range finders, wheel spins)."""
+    import numpy as np
+
+    from agents.imitation import mirrored
+    from cosim.env import LoopTrackEnv
+
+    def drive(offset: float, steer: float) -> np.ndarray:
+        env = LoopTrackEnv("oval_empty")
+        try:
+            obs, _ = env.reset(seed=0, options={"start_s_m": 40.0, "lateral_offset_m": offset, "speed_mps": 15.0})
+            rows = [obs]
+            for _ in range(15):
+                obs, *_rest = env.step(np.array([steer, 0.3], np.float32))
+                rows.append(obs)
+        finally:
+            env.close()
+        return np.asarray(rows)
+
+    left, right = drive(0.6, 0.1), drive(-0.6, -0.1)
+    assert abs(left[-1, 20]) > 0.05 and abs(left[-1, 0]) > 0.001  # off the axis, turned: a real test
+    mo, ma = mirrored(left, np.tile(np.array([0.1, 0.3], np.float32), (len(left), 1)))
+    np.testing.assert_allclose(mo, right, atol=2e-3)
+    np.testing.assert_allclose(ma[:, 0], -0.1, rtol=1e-6)
+    back, _ = mirrored(mo, ma)
+    np.testing.assert_allclose(back, left, atol=1e-6)
