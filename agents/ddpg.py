@@ -292,8 +292,11 @@ class DDPG:
     def ready(self) -> bool:
         return len(self.buffer) >= max(self.config.learning_starts, self.config.batch_size)
 
-    def update(self, batch: Batch | None = None) -> dict[str, float]:
-        """One critic and one actor gradient step, then soft target updates; returns the losses and mean Q."""
+    def update(self, batch: Batch | None = None, train_actor: bool = True) -> dict[str, float]:
+        """One critic and one actor gradient step, then soft target updates; returns the losses and mean Q.
+
+        ``train_actor`` False: the critic's step and target update only (warming a critic up under a given
+        actor; the actor loss is still reported)."""
         cfg = self.config
         b = batch if batch is not None else self.buffer.sample(cfg.batch_size)
         obs, action = torch.from_numpy(np.asarray(b.obs, np.float32)), torch.from_numpy(np.asarray(b.action, np.float32))
@@ -309,14 +312,16 @@ class DDPG:
         for p in self.critic.parameters():
             p.requires_grad_(False)
         a_loss = actor_loss(self.actor, self.critic, obs)
-        self.actor_opt.zero_grad(set_to_none=True)
-        a_loss.backward()
-        self.actor_opt.step()
+        if train_actor:
+            self.actor_opt.zero_grad(set_to_none=True)
+            a_loss.backward()
+            self.actor_opt.step()
         for p in self.critic.parameters():
             p.requires_grad_(True)
 
         soft_update(self.critic_target, self.critic, cfg.tau)
-        soft_update(self.actor_target, self.actor, cfg.tau)
+        if train_actor:
+            soft_update(self.actor_target, self.actor, cfg.tau)
         self.updates += 1
         return {"critic_loss": float(c_loss.detach()), "actor_loss": float(a_loss.detach()),
                 "q_mean": float(q.detach().mean())}

@@ -63,6 +63,7 @@ from agents.ddpg import (
     CheckpointMetadata,
     DDPGConfig,
     OrnsteinUhlenbeckNoise,
+    load_checkpoint,
     load_learner,
     save_checkpoint,
     set_num_threads,
@@ -157,6 +158,11 @@ class TrainConfig:
     """Subtract ``track_pos_weight * speedX*|trackPos|/150`` (speed while off the axis)."""
     terminal_penalty: float = 0.0
     """Subtract this once when an episode ends off the road or facing backwards."""
+    # -- fine-tuning a given actor (e.g. the DAgger policy); empty / 0 = the paper's random initialisation
+    init_actor: str = ""
+    """Checkpoint whose actor initialises the actor and its target (not with ``--resume``)."""
+    critic_warmup_updates: int = 0
+    """The first this many learner updates train the critic only (the actor and its target stay as given)."""
 
     def __post_init__(self) -> None:
         if self.steps < 0:
@@ -458,6 +464,11 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 break
     else:
         learner = DDPG(cfg.ddpg_config(), num_threads=cfg.num_threads)
+        if cfg.init_actor:
+            init, _meta = load_checkpoint(cfg.init_actor, expected_obs_layout=observation_layout(), as_inference=False)
+            assert isinstance(init, torch.nn.Module)
+            learner.actor.load_state_dict(init.state_dict())
+            learner.actor_target.load_state_dict(init.state_dict())
     # every random stream is seeded from (seed, step at which this run segment starts)
     seg_seed = [int(cfg.seed), int(step)]
     torch.manual_seed(int(np.random.SeedSequence(seg_seed).generate_state(1)[0]))
@@ -578,7 +589,7 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 t0 = time.perf_counter()
                 while update_credit >= 1.0:
                     update_credit -= 1.0
-                    m = learner.update()
+                    m = learner.update(train_actor=learner.updates >= cfg.critic_warmup_updates)
                     win["q"].append(m["q_mean"])
                     win["cl"].append(m["critic_loss"])
                     win["al"].append(m["actor_loss"])
@@ -711,7 +722,8 @@ def _multitrack_args(args: argparse.Namespace) -> dict[str, Any]:
     return {"tracks": args.tracks, "heldout": args.heldout, "eval_train_tracks": args.eval_train_tracks,
             "family": {k: tuple(v) if isinstance(v, list) else v for k, v in family.items()},
             "eval_laps": args.eval_laps, "max_wall_s": args.max_wall_s, "side_weight": args.side_weight,
-            "track_pos_weight": args.track_pos_weight, "terminal_penalty": args.terminal_penalty}
+            "track_pos_weight": args.track_pos_weight, "terminal_penalty": args.terminal_penalty,
+            "init_actor": str(args.init_actor or ""), "critic_warmup_updates": args.critic_warmup}
 
 
 def _add_multitrack_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
@@ -728,6 +740,10 @@ def _add_multitrack_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
     g.add_argument("--side-weight", type=float, default=d.side_weight)
     g.add_argument("--track-pos-weight", type=float, default=d.track_pos_weight)
     g.add_argument("--terminal-penalty", type=float, default=d.terminal_penalty)
+    g.add_argument("--init-actor", type=Path, default=None,
+                   help="fine-tune: initialise the actor (and its target) from this checkpoint, e.g. the DAgger policy")
+    g.add_argument("--critic-warmup", type=int, default=d.critic_warmup_updates,
+                   help="fine-tune: the first this many updates train the critic only (default %(default)s)")
 
 
 def add_train_command(sub: argparse._SubParsersAction) -> None:
