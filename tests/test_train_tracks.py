@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import torch
 
 from agents.ddpg import load_checkpoint
 from agents.track_sets import HELDOUT_SEED0, UNSEEN_COUNT, UNSEEN_SEED0, TrackSampler, parse_track_set
@@ -183,3 +184,27 @@ def test_mirrored_observation_is_the_mirrored_drive() -> None:
     np.testing.assert_allclose(ma[:, 0], -0.1, rtol=1e-6)
     back, _ = mirrored(mo, ma)
     np.testing.assert_allclose(back, left, atol=1e-6)
+
+
+def test_fine_tune_starts_from_the_given_actor(tmp_path: Path) -> None:
+    """``init_actor`` loads the actor and its target; during ``critic_warmup_updates`` only the critic learns,
+    so a run that is all warm-up ends with the given actor and target unchanged, and one with fewer warm-up
+    updates than updates does not."""
+    import numpy as np
+
+    from agents.ddpg import load_learner
+
+    init = "agents/policies/ddpg_multitrack.pt"
+    base = dict(tracks="gen:0-1", eval_train_tracks=1, steps=300, seed=0, random_steps=0, learning_starts=100,
+                eval_every=0, eval_laps=0.2, log_every=100, checkpoint_every=0, progress=False, episode_s=8.0,
+                init_actor=init, eps_start=0.1, eps_end=0.1)
+    given, _ = load_checkpoint(init)
+    frozen, _ = load_learner(train(TrainConfig(**base, critic_warmup_updates=10**6), tmp_path / "a").checkpoint)
+    moved, _ = load_learner(train(TrainConfig(**base, critic_warmup_updates=100), tmp_path / "b").checkpoint)
+    assert frozen.updates == moved.updates > 150
+    obs = np.random.default_rng(0).normal(0.0, 0.3, (16, 29)).astype(np.float32)
+    want = np.array([given(o) for o in obs])
+    for learner, same in ((frozen, True), (moved, False)):
+        for net in (learner.actor, learner.actor_target):
+            got = net(torch.from_numpy(obs)).detach().numpy()
+            assert np.allclose(got, want, atol=1e-5) is same
