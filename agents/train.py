@@ -172,6 +172,8 @@ class TrainConfig:
         DDPGConfig.from_dict(self.ddpg)  # fails early on unknown keys
         if self.eval_laps < 0:
             raise ValueError(f"TrainConfig.eval_laps must be >= 0, got {self.eval_laps}")
+        if self.critic_warmup_updates < 0:
+            raise ValueError(f"TrainConfig.critic_warmup_updates must be >= 0, got {self.critic_warmup_updates}")
 
     def ddpg_config(self) -> DDPGConfig:
         d = {"seed": self.seed, "learning_starts": self.learning_starts, **self.ddpg}
@@ -742,7 +744,7 @@ def _add_multitrack_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
     g.add_argument("--terminal-penalty", type=float, default=d.terminal_penalty)
     g.add_argument("--init-actor", type=Path, default=None,
                    help="fine-tune: initialise the actor (and its target) from this checkpoint, e.g. the DAgger policy")
-    g.add_argument("--critic-warmup", type=int, default=d.critic_warmup_updates,
+    g.add_argument("--critic-warmup", type=cliargs.nonneg_int, default=d.critic_warmup_updates,
                    help="fine-tune: the first this many updates train the critic only (default %(default)s)")
 
 
