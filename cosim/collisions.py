@@ -14,6 +14,11 @@ from dataclasses import dataclass
 
 from cosim.session import Neighbours
 
+try:  # the compiled contacts (cosim/_step.c, built by pip install); the Python version otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
+
 NO_GAP_M = 200.0  # nearest gap reported when no vehicle is in range [m]
 NO_TTC_S = math.inf
 
@@ -179,8 +184,25 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
     the two half-diagonals plus ``exact_margin_m``; farther away the gap is the centre distance minus the
     two half-diagonals (a lower bound, off by at most a few metres at distances where it does not matter).
     ``ego_vx``/``ego_vy`` are world-frame velocities [m/s]. Time-to-collision is the gap divided by the
-    closing speed along the line of centres, over the vehicles closing in. Plain floats (see Neighbours).
+    closing speed along the line of centres, over the vehicles closing in.
+
+    Runs the compiled port (cosim/_step.c, bit-identical) when it is built; it hands back to
+    :func:`_check_contacts_py` for what it does not cover (non-finite values, bodies within 1e-6 m).
     """
+    if _step is not None:
+        out = _step.contacts(ego.x, ego.y, ego.yaw, ego.length, ego.width, ego_vx, ego_vy, nb.x, nb.y, nb.yaw,
+                             nb.speed, nb.length, nb.width, exact_margin_m)
+        if out is not None:
+            gaps, idx, rel, kinds, best_gap, best_i, ttc = out
+            ids = nb.ids
+            return Contact(tuple([ids[i] for i in idx]), best_gap, ids[best_i] if best_i >= 0 else "", ttc,
+                           tuple(rel), gaps, tuple([CONTACT_TYPES[k] for k in kinds]))
+    return _check_contacts_py(ego, ego_vx, ego_vy, nb, exact_margin_m)
+
+
+def _check_contacts_py(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours,
+                       exact_margin_m: float = 10.0) -> Contact:
+    """:func:`check_contacts` in plain Python floats (see Neighbours): the reference and the fallback."""
     partners: list[str] = []
     rel: list[float] = []
     types: list[str] = []

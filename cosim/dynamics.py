@@ -32,10 +32,16 @@ to [-pi, pi]); steering command +1 = full LEFT (TORCS), road-wheel angle = ``ste
 from __future__ import annotations
 
 import math
+from array import array
 from bisect import bisect_right
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
+
+try:  # the compiled single-track step (cosim/_step.c, built by pip install); the Python one otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
 
 GRAVITY = 9.81  # [m/s^2]
 _RPM_PER_RAD_S = 30.0 / math.pi  # [1/min per rad/s]
@@ -236,12 +242,52 @@ def _fiala(stiffness: float, tan_alpha: float, fmax: float) -> float:
     return z - z * abs(z) / (3.0 * fmax) + z * z * z / (27.0 * fmax * fmax)
 
 
+def _packed(params: VehicleParams) -> bytes:
+    """``params`` as the compiled step reads them (cosim/_step.c): the scalars, then each curve with its length."""
+    got = _PACKED.get(id(params))
+    if got is not None and got[0] is params:
+        return got[1]
+    p = params
+    scalars = (p.mass, p.yaw_inertia, p.wheelbase, p.lf, p.track_width, p.wheel_radius,
+               p.cornering_stiffness_front, p.cornering_stiffness_rear, p.long_slip_stiffness, p.mu,
+               p.peak_long_fraction, p.max_steer, p.max_steer_rate, p.engine_brake_torque, p.engine_inertia,
+               p.wheel_inertia, p.final_drive, p.driveline_efficiency, p.rpm_idle, p.rpm_launch, p.rpm_shift_down,
+               p.rpm_shift_up, p.rpm_redline, p.max_brake_decel, p.brake_bias_front, p.drag_coefficient,
+               p.frontal_area, p.air_density, p.rolling_resistance)
+    values = (*scalars, len(p.torque_curve_rpm), *p.torque_curve_rpm, *p.torque_curve_nm, len(p.gear_ratios),
+              *p.gear_ratios)
+    packed = array("d", (float(v) for v in values)).tobytes()
+    if len(_PACKED) >= 64:
+        _PACKED.clear()
+    _PACKED[id(params)] = (params, packed)
+    return packed
+
+
+_PACKED: dict[int, tuple[VehicleParams, bytes]] = {}
+
+
 def step(params: VehicleParams, state: VehicleState, steer_cmd: float, accel_cmd: float, dt: float) -> VehicleState:
     """Advance the vehicle by ``dt`` [s].
 
     ``steer_cmd`` in [-1, 1], +1 = full left; ``accel_cmd`` in [-1, 1], > 0 throttle fraction, < 0 brake
     fraction. Out-of-range commands are clipped; NaN / inf commands count as 0.
+
+    Runs the compiled port (cosim/_step.c, bit-identical) when it is built, else :func:`_step_py`.
     """
+    if not 0.0 < dt < 1e6:
+        raise ValueError(f"dt must be > 0 and finite, got {dt}")
+    if _step is not None:
+        w = state.wheel_spin
+        out = _step.single_track(_packed(params), state.x, state.y, state.yaw, state.vx, state.vy, state.yaw_rate,
+                                 int(state.gear), w[0], w[1], w[2], w[3], state.steer_angle, steer_cmd, accel_cmd, dt)
+        if out is not None:  # None: a non-finite value, which the Python version handles
+            return VehicleState(*out)
+    return _step_py(params, state, steer_cmd, accel_cmd, dt)
+
+
+def _step_py(params: VehicleParams, state: VehicleState, steer_cmd: float, accel_cmd: float,
+             dt: float) -> VehicleState:
+    """:func:`step` in plain Python floats: the reference of the compiled port and its fallback."""
     if not 0.0 < dt < 1e6:
         raise ValueError(f"dt must be > 0 and finite, got {dt}")
     if not -1e300 < steer_cmd < 1e300:  # NaN, +-inf

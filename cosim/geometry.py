@@ -22,7 +22,7 @@ import math
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -30,6 +30,10 @@ try:  # the compiled inner loop of the range finders (cosim/_rays.c, built by pi
     import cosim._rays as _rays
 except ImportError:  # pragma: no cover - a source tree without the built extension
     _rays = None  # type: ignore[assignment]
+try:  # the compiled projection walk (cosim/_step.c); the Python walk otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source tree without the built extension
+    _step = None  # type: ignore[assignment]
 
 TWO_PI = 2.0 * math.pi
 RESAMPLE_SPACING_M = 1.0
@@ -261,6 +265,7 @@ class Track:
                               seg[:, 1].tolist(), normal[:, 0].tolist(), normal[:, 1].tolist(),
                               dnormal[:, 0].tolist(), dnormal[:, 1].tolist(), self._qa.tolist(),
                               self._cun0.tolist(), strict=True))
+        self._rows_c = np.array(self._rows, dtype=float).tobytes()  # the same rows for cosim/_step.c's walk
         self._s_list = s_nodes.tolist()
         self._len_list = seg_len.tolist()
         self._head_list = heading.tolist()
@@ -309,6 +314,10 @@ class Track:
         Per segment, t solves cross(q - t u, N0 + t D) = 0 (q = p - a, u = b - a, D = N1 - N0), a quadratic
         whose root near the linear one is taken; the first step jumps by the whole segments t spans.
         """
+        if _step is not None:  # the compiled port (bit-identical); False: a non-finite value, left to Python
+            got = _step.walk(self._rows_c, i, x, y, _WALK_LIMIT)
+            if got is not False:
+                return cast("tuple[int, float, float] | None", got)
         n = self._n
         rows = self._rows
         last_step = 0

@@ -31,6 +31,11 @@ from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 
+try:  # the compiled opponent sectors (cosim/_step.c, built by pip install); the Python loop otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
+
 if TYPE_CHECKING:
     from cosim.collisions import Contact
     from cosim.dynamics import VehicleState
@@ -178,6 +183,10 @@ def opponent_sectors(
     Guards: a non-finite ego pose gives NaN in every sector (no valid reading: the APF counts them invalid);
     cars at a non-finite or far position are skipped; a huge yaw is wrapped so the angle stays finite.
     """
+    if _step is not None:  # the compiled port (cosim/_step.c, bit-identical); None: a case it leaves to Python
+        filled = np.empty(N_SECTORS)
+        if _step.sectors(filled, ego_x, ego_y, ego_yaw, xs, ys, N_SECTORS, SECTOR_DEG, SENSOR_RANGE_M) is not None:
+            return filled
     if not (math.isfinite(ego_x) and math.isfinite(ego_y) and math.isfinite(ego_yaw)):
         return np.full(N_SECTORS, np.nan)
     if abs(ego_yaw) > 1.0e3:  # math.degrees would overflow; |yaw| <= 1000 rad is used exactly as given

@@ -45,6 +45,11 @@ from cosim.sensors import (
 from cosim.session import EGO_ID, Neighbours, SumoSession
 from cosim.tracks import load_track
 
+try:  # the compiled nearby rows (cosim/_step.c, built by pip install); the Python loop otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
+
 MPS_TO_KMH = 3.6
 
 
@@ -95,6 +100,36 @@ class _Clock:
             now = time.perf_counter()
             self.hook(stage, now - self.last)
             self.last = now
+
+
+def _nearby(st: dynamics.VehicleState, nb: Neighbours, gaps: tuple[float, ...]) -> tuple[
+        tuple[tuple[float, float, float], ...], tuple[tuple[float, float], ...]]:
+    """``TorcsSensors.nearby`` and ``nearby_velocity``: each vehicle with a gap below ``NEARBY_RANGE_M`` in the
+    ego's body frame, (x forward, y left, gap) [m] and its velocity relative to the ego (vx, vy) [m/s].
+
+    The compiled port (cosim/_step.c, bit-identical) when it is built, else :func:`_nearby_py`.
+    """
+    if _step is not None:
+        out = _step.nearby(st.x, st.y, st.yaw, st.vx, st.vy, gaps, nb.x, nb.y, nb.yaw, nb.speed, NEARBY_RANGE_M)
+        if out is not None:  # None: a non-finite value, which the Python version handles
+            return cast("tuple[tuple[tuple[float, float, float], ...], tuple[tuple[float, float], ...]]", out)
+    return _nearby_py(st, nb, gaps)
+
+
+def _nearby_py(st: dynamics.VehicleState, nb: Neighbours, gaps: tuple[float, ...]) -> tuple[
+        tuple[tuple[float, float, float], ...], tuple[tuple[float, float], ...]]:
+    """:func:`_nearby` in plain Python floats: the reference and the fallback."""
+    c, s = math.cos(st.yaw), math.sin(st.yaw)
+    evx, evy = st.vx * c - st.vy * s, st.vx * s + st.vy * c  # ego velocity, world frame [m/s]
+    nearby, nearby_v = [], []
+    for i, g in enumerate(gaps):
+        if not g < NEARBY_RANGE_M:
+            continue
+        dx, dy = nb.x[i] - st.x, nb.y[i] - st.y
+        nearby.append((dx * c + dy * s, dy * c - dx * s, g))
+        rvx, rvy = nb.speed[i] * math.cos(nb.yaw[i]) - evx, nb.speed[i] * math.sin(nb.yaw[i]) - evy
+        nearby_v.append((rvx * c + rvy * s, rvy * c - rvx * s))
+    return tuple(nearby), tuple(nearby_v)
 
 
 def _sanitise(cmd: float) -> tuple[float, bool]:
@@ -259,15 +294,7 @@ class World:
     def _sensors(self, f: Frame, rays: dict[str, np.ndarray], opponents: np.ndarray, invalid: bool) -> TorcsSensors:
         """The TORCS sensors of this step; the requested non-ray sensors measured into ``readings``."""
         st, nb, proj = f.state, f.neighbours, f.proj
-        c, s = math.cos(st.yaw), math.sin(st.yaw)
-        evx, evy = st.vx * c - st.vy * s, st.vx * s + st.vy * c  # ego velocity, world frame [m/s]
-        near = [i for i, g in enumerate(f.contact.gaps) if g < NEARBY_RANGE_M]
-        nearby, nearby_v = [], []
-        for i in near:
-            dx, dy = nb.x[i] - st.x, nb.y[i] - st.y
-            nearby.append((dx * c + dy * s, dy * c - dx * s, f.contact.gaps[i]))
-            rvx, rvy = nb.speed[i] * math.cos(nb.yaw[i]) - evx, nb.speed[i] * math.sin(nb.yaw[i]) - evy
-            nearby_v.append((rvx * c + rvy * s, rvy * c - rvx * s))
+        nearby, nearby_v = _nearby(st, nb, f.contact.gaps)
         readings = {k: v for k, v in rays.items() if k not in (RANGE_FINDERS.name, FOCUS.name)}  # rays of your own
         readings.update((x.name, x.measure(f)) for x in self._others)
         return TorcsSensors(
@@ -284,9 +311,9 @@ class World:
             focus=rays.get(FOCUS.name),
             dist_from_start=self._progress,
             valid=not invalid,
-            nearby=tuple(nearby),
+            nearby=nearby,
             track_s_m=proj.s,
-            nearby_velocity=tuple(nearby_v),
+            nearby_velocity=nearby_v,
             readings=readings,
         )
 
