@@ -7,6 +7,7 @@
  *   sectors        cosim.sensors.opponent_sectors  (TORCS's 36 opponent sectors)
  *   nearby         cosim.world.World._nearby       (body-frame positions / velocities of close vehicles)
  *   walk           cosim.geometry.Track._walk      (the local projection walk)
+ *   neighbours     cosim.session.SumoSession._neighbours_py (the context subscription's vehicles)
  *
  * The results are bit-identical to the Python ones (tested on random and recorded inputs): the same
  * operations in the same order, contraction to FMA disabled, Python's own semantics ported where C's
@@ -818,6 +819,113 @@ done:
     return res;
 }
 
+/* ------------------------------------------------------------------------------------------ neighbours */
+/* neighbours(results, skip_id, sizes, var_position, var_angle, var_speed) -> (ids, x, y, yaw, speed, length,
+ * width) as SumoSession.neighbours builds them from a context subscription's results ({id: {var: value}});
+ * None when a vehicle's size is not in ``sizes`` yet (the Python version asks SUMO and caches it). */
+static PyObject *neighbours(PyObject *self, PyObject *args) {
+    PyObject *res, *skip, *sizes;
+    long vp, va, vs;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "O!OO!lll", &PyDict_Type, &res, &skip, &PyDict_Type, &sizes, &vp, &va, &vs)) {
+        return NULL;
+    }
+    Py_ssize_t n = PyDict_GET_SIZE(res);
+    int has_skip = PyDict_Contains(res, skip);
+    if (has_skip < 0) {
+        return NULL;
+    }
+    n -= has_skip;
+    PyObject *kp = PyLong_FromLong(vp), *ka = PyLong_FromLong(va), *ks = PyLong_FromLong(vs);
+    PyObject *t[7] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+    PyObject *out = NULL;
+    if (kp == NULL || ka == NULL || ks == NULL) {
+        goto done;
+    }
+    for (int k = 0; k < 7; k++) {
+        if ((t[k] = PyTuple_New(n)) == NULL) {
+            goto done;
+        }
+    }
+    const double deg_to_rad = M_PI / 180.0;
+    Py_ssize_t pos = 0, i = 0;
+    PyObject *vid, *r;
+    while (PyDict_Next(res, &pos, &vid, &r)) {
+        if (has_skip) {
+            int eq = PyObject_RichCompareBool(vid, skip, Py_EQ);
+            if (eq < 0) {
+                goto done;
+            }
+            if (eq) {
+                continue;
+            }
+        }
+        PyObject *size = PyDict_GetItemWithError(sizes, vid);
+        if (size == NULL) {
+            if (!PyErr_Occurred()) {
+                out = Py_NewRef(Py_None);
+            }
+            goto done;
+        }
+        if (!PyDict_Check(r) || i >= n) {
+            PyErr_SetString(PyExc_TypeError, "neighbours: results must map ids to dicts of variables");
+            goto done;
+        }
+        PyObject *p = PyDict_GetItemWithError(r, kp), *a = PyDict_GetItemWithError(r, ka);
+        PyObject *sp = PyDict_GetItemWithError(r, ks);
+        if (p == NULL || a == NULL || sp == NULL) {
+            if (!PyErr_Occurred()) {
+                PyErr_SetString(PyExc_KeyError, "neighbours: a subscribed variable is missing");
+            }
+            goto done;
+        }
+        double fx, fy, ang, spd, len, wid;
+        if (!PyTuple_Check(p) || PyTuple_GET_SIZE(p) != 2 || !PyTuple_Check(size) || PyTuple_GET_SIZE(size) != 2) {
+            out = Py_NewRef(Py_None); /* not the usual layout: the Python version reads it */
+            goto done;
+        }
+        if (!PyArg_ParseTuple(p, "dd", &fx, &fy) || !PyArg_ParseTuple(size, "dd", &len, &wid)) {
+            goto done;
+        }
+        ang = PyFloat_AsDouble(a);
+        spd = PyFloat_AsDouble(sp);
+        if (PyErr_Occurred()) {
+            goto done;
+        }
+        const double yaw = (90.0 - ang) * deg_to_rad;
+        const double half = 0.5 * len;
+        const double v[6] = {fx - half * cos(yaw), fy - half * sin(yaw), yaw, spd, len, wid};
+        PyTuple_SET_ITEM(t[0], i, Py_NewRef(vid));
+        for (int k = 0; k < 6; k++) {
+            PyObject *f = PyFloat_FromDouble(v[k]);
+            if (f == NULL) {
+                goto done;
+            }
+            PyTuple_SET_ITEM(t[k + 1], i, f);
+        }
+        i++;
+    }
+    if (i != n) {
+        PyErr_SetString(PyExc_RuntimeError, "neighbours: results changed size");
+        goto done;
+    }
+    out = PyTuple_New(7);
+    if (out != NULL) {
+        for (int k = 0; k < 7; k++) {
+            PyTuple_SET_ITEM(out, k, t[k]);
+            t[k] = NULL;
+        }
+    }
+done:
+    for (int k = 0; k < 7; k++) {
+        Py_XDECREF(t[k]);
+    }
+    Py_XDECREF(kp);
+    Py_XDECREF(ka);
+    Py_XDECREF(ks);
+    return out;
+}
+
 static PyObject *hypot_(PyObject *self, PyObject *args) {
     double a, b;
     (void)self;
@@ -833,6 +941,7 @@ static PyMethodDef methods[] = {
     {"sectors", sectors, METH_VARARGS, "TORCS opponent sectors (cosim.sensors.opponent_sectors)."},
     {"nearby", nearby, METH_VARARGS, "Body-frame rows of the close vehicles (cosim.world)."},
     {"walk", walk, METH_VARARGS, "The local projection walk (cosim.geometry.Track._walk)."},
+    {"neighbours", neighbours, METH_VARARGS, "Neighbours from a context subscription (cosim.session)."},
     {"hypot", hypot_, METH_VARARGS, "Python's math.hypot of two floats, as the other functions use it."},
     {NULL, NULL, 0, NULL},
 };

@@ -31,6 +31,11 @@ import sumolib
 from cosim.geometry import Track
 from cosim.scenario import Scenario, ego_vclass, traffic_vclass
 
+try:  # the compiled neighbour read (cosim/_step.c, built by pip install); the Python loop otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
+
 EGO_ID = "ego"
 BG_TYPE = "bg"
 NAMED_TYPE = "named"
@@ -372,6 +377,15 @@ class SumoSession:
             res = self.ts.vehicle.getContextSubscriptionResults(EGO_ID)
         except Exception as exc:
             raise self._fail("reading the neighbours failed", exc) from None
+        c = self._const()
+        if _step is not None:  # the compiled port (cosim/_step.c, bit-identical); None: a size not cached yet
+            got = _step.neighbours(res, EGO_ID, self._sizes, c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED)
+            if got is not None:
+                return Neighbours(*got)
+        return self._neighbours_py(res)
+
+    def _neighbours_py(self, res: dict[str, Any]) -> Neighbours:
+        """:meth:`neighbours` from the subscription's results, in Python (the reference and the fallback)."""
         res.pop(EGO_ID, None)
         if not res:
             return Neighbours.empty()

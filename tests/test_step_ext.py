@@ -14,12 +14,12 @@ import random
 import numpy as np
 import pytest
 
-from cosim import collisions, dynamics, geometry, sensors, world
+from cosim import collisions, dynamics, geometry, sensors, session, world
 from cosim.collisions import Box
 from cosim.session import Neighbours
 from cosim.tracks import load_track
 
-MODULES = (dynamics, collisions, sensors, world, geometry)
+MODULES = (dynamics, collisions, sensors, world, geometry, session)
 
 
 def without_extension(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -40,6 +40,23 @@ def test_hypot_is_pythons() -> None:
         assert _step.hypot(a, b) == math.hypot(a, b), (a, b)
     for a, b in ((0.0, 0.0), (-0.0, 3.0), (math.inf, math.nan), (math.nan, 1.0), (1e-320, 3e-321), (3.0, 4.0)):
         assert repr(_step.hypot(a, b)) == repr(math.hypot(a, b))
+
+
+def test_neighbour_read_is_the_python_one() -> None:
+    from types import SimpleNamespace
+
+    rng = random.Random(4)
+    c = SimpleNamespace(VAR_POSITION=0x42, VAR_ANGLE=0x43, VAR_SPEED=0x40)
+    s = SimpleNamespace(_sizes={}, _const=lambda: c)
+    for n in (0, 1, 12, 60):
+        res = {f"bg{i}": {0x42: (rng.uniform(-500, 500), rng.uniform(-500, 500)), 0x43: rng.uniform(0, 360),
+                          0x40: rng.uniform(0, 40)} for i in range(n)}
+        res["ego"] = {0x42: (0.0, 0.0), 0x43: 0.0, 0x40: 0.0}
+        s._sizes.update({vid: (rng.choice([4.5, 12.0]), 1.8) for vid in res})
+        fast = session._step.neighbours(dict(res), "ego", s._sizes, 0x42, 0x43, 0x40)
+        assert fast is not None and session.Neighbours(*fast) == session.SumoSession._neighbours_py(s, dict(res))
+    assert session._step.neighbours({"new": {0x42: (1.0, 2.0), 0x43: 0.0, 0x40: 0.0}}, "ego", {}, 0x42, 0x43,
+                                    0x40) is None  # size unknown: the Python version asks SUMO
 
 
 def random_state(rng: random.Random) -> dynamics.VehicleState:
