@@ -131,7 +131,10 @@ class FieldSensor:
         return self.from_frame(frame)
 
     def encode(self, s: TorcsSensors) -> np.ndarray:
-        return np.atleast_1d(np.asarray(self.read(s), dtype=float)) / self.scale
+        v = self.read(s)
+        if isinstance(v, float | int):  # a scalar field: one entry (the same division as numpy's)
+            return np.array((float(v) / self.scale,))
+        return np.atleast_1d(np.asarray(v, dtype=float)) / self.scale
 
 
 @dataclass(frozen=True)
