@@ -51,6 +51,10 @@ def test_batch_gives_one_row_per_run_equal_to_a_direct_run(batch: tuple[Path, pd
     assert set(SUMMARY_COLUMNS) <= set(summary.columns)
     disk = pd.read_parquet(out / "summary.parquet")
     pd.testing.assert_frame_equal(disk, summary)
+    # the summary was built from the rows the workers sent: reading every run's file back gives the same
+    from cosim.batch import collect_summary
+
+    pd.testing.assert_frame_equal(collect_summary(out, jobs), summary)
     ok = summary[summary["seed"].isin([0, 1])]
     assert len(ok) == 4 and (ok["status"] == "ok").all(), ok[["controller", "seed", "status", "error"]]
     for j in _normal_jobs():

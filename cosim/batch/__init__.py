@@ -131,9 +131,12 @@ def _run_locked(jobs: Sequence[Job], out: Path, workers: int | None, backend: st
                dynamic_ncols=True, file=sys.stderr)
     bar.set_postfix(failed=0)
 
+    fresh: dict[str, dict[str, object]] = {}  # the summaries the workers wrote, as they sent them
+
     def on_done(job: Job, summary: dict[str, object], timings: dict[str, float]) -> None:
         nonlocal n_failed
         timing_rows.append({"run_id": job.run_id, **timings})
+        fresh[job.run_id] = summary
         if summary.get("status") == "error":
             n_failed += 1
             if progress:
@@ -165,7 +168,7 @@ def _run_locked(jobs: Sequence[Job], out: Path, workers: int | None, backend: st
         bar.close()
         from cosim.runner import write_parquet_atomic
 
-        summary = collect_summary(out, jobs)
+        summary = collect_summary(out, jobs, fresh)
         timings = pd.DataFrame(timing_rows)
         try:
             write_parquet_atomic(summary, out / "summary.parquet")

@@ -20,7 +20,7 @@ import dataclasses
 import hashlib
 import re
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
@@ -484,10 +484,21 @@ def kept_run_problem(out_dir: Path, job: Job) -> str | None:
     return None
 
 
-def collect_summary(out_dir: Path, jobs: Sequence[Job]) -> pd.DataFrame:
-    """One row per job from its per-run summary (jobs without one, or with another's, are left out)."""
+def collect_summary(out_dir: Path, jobs: Sequence[Job],
+                    fresh: Mapping[str, Mapping[str, object]] | None = None) -> pd.DataFrame:
+    """One row per job from its per-run summary (jobs without one, or with another's, are left out).
+
+    ``fresh``: summaries by run id that this process just received from the workers that wrote them; they
+    are used as they are instead of reading the files back (the same frame: tested), which keeps the
+    batch's serial end short.
+    """
     frames = []
+    fresh = fresh or {}
     for j in jobs:
+        row = fresh.get(j.run_id)
+        if row is not None:
+            frames.append(pd.DataFrame([dict(row)]))
+            continue
         p = run_dir(out_dir, j) / "summary.parquet"
         if p.is_file():
             try:
