@@ -124,6 +124,7 @@ def run_search(cfg: SearchConfig) -> pd.DataFrame:
     import tomli_w
 
     from cosim.batch import Job, collect_summary, make_jobs, run_batch, run_dir
+    from cosim.batch.local import kept_workers
     from cosim.runner import check_writable, write_parquet_atomic
     from cosim.scenario import load_scenario, raw_scenario, resolve_scenario_path
     from cosim.suites import check_controllers
@@ -156,7 +157,7 @@ def run_search(cfg: SearchConfig) -> pd.DataFrame:
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     study = optuna.create_study(
-        study_name=f"{nominal.name}__{cfg.controller}__{cfg.objective}", storage=f"sqlite:///{db}",
+        study_name=f"{nominal.name}__{cfg.controller}__{cfg.objective}", storage=study_storage(db),
         direction="maximize", sampler=_sampler(cfg.sampler, seed), load_if_exists=True,
     )
     study.set_user_attr("scenario", str(path))
@@ -175,7 +176,7 @@ def run_search(cfg: SearchConfig) -> pd.DataFrame:
         files = [str(trial_file(t.number)) for t in trials]
         jobs: list[Job] = make_jobs(files, [cfg.controller], [seed], duration_s=cfg.duration_s,
                                     policy_path=cfg.policy_path)
-        summary = run_batch(jobs, out, workers=cfg.workers, resume=True, progress=False)
+        summary = run_batch(jobs, out, workers=cfg.workers, resume=True, progress=False, note_strays=False)
         rows = {str(r["scenario"]): r for r in summary.to_dict("records")}
         for t, job in zip(trials, jobs, strict=True):
             row = rows.get(job.scenario_name)
@@ -199,29 +200,30 @@ def run_search(cfg: SearchConfig) -> pd.DataFrame:
                     f"fails here, {cfg.objective} = {value:.3f}\n" + text.split("\n[bounds", 1)[0].rstrip()
                     + "\n\n# what the controller should achieve here (it did not when this was found)\n" + bounds)
 
-    # a resumed search first finishes the trials an interrupted run had asked but not told
-    stale = [t for t in study.get_trials(deepcopy=False, states=(state.RUNNING,)) if trial_file(t.number).is_file()]
-    if stale:
-        finish([optuna.trial.Trial(study, t._trial_id) for t in stale])
-    while True:
-        done = len(study.get_trials(deepcopy=False, states=(state.COMPLETE, state.FAIL)))
-        left = cfg.budget - done
-        if left <= 0:
-            break
-        batch = [study.ask(space) for _ in range(min(round_size, left))]
-        for t in batch:
-            values = {k: t.params[k] for k in space}
-            raw_t = dict(raw)
-            if cfg.duration_s is not None:  # the found scenario replays the very run
-                raw_t["duration_s"] = cfg.duration_s
-            raw_t["description"] = (f"search trial {t.number} of {nominal.name} for {cfg.controller}: "
-                                    + str(raw.get("description", "")))
-            trial_file(t.number).write_text(scenario_toml(raw_t, values, seed, f"{path.name} trial {t.number}",
-                                                          tomli_w.dumps))
-        finish(batch)
-        if cfg.progress:
-            n_fail = sum(bool(t.user_attrs.get("failed")) for t in study.get_trials(deepcopy=False))
-            print(f"search: {done + len(batch)}/{cfg.budget} runs, {n_fail} failures", file=sys.stderr)
+    with kept_workers():  # one set of worker processes serves every round
+        # a resumed search first finishes the trials an interrupted run had asked but not told
+        stale = [t for t in study.get_trials(deepcopy=False, states=(state.RUNNING,)) if trial_file(t.number).is_file()]
+        if stale:
+            finish([optuna.trial.Trial(study, t._trial_id) for t in stale])
+        while True:
+            done = len(study.get_trials(deepcopy=False, states=(state.COMPLETE, state.FAIL)))
+            left = cfg.budget - done
+            if left <= 0:
+                break
+            batch = [study.ask(space) for _ in range(min(round_size, left))]
+            for t in batch:
+                values = {k: t.params[k] for k in space}
+                raw_t = dict(raw)
+                if cfg.duration_s is not None:  # the found scenario replays the very run
+                    raw_t["duration_s"] = cfg.duration_s
+                raw_t["description"] = (f"search trial {t.number} of {nominal.name} for {cfg.controller}: "
+                                        + str(raw.get("description", "")))
+                trial_file(t.number).write_text(scenario_toml(raw_t, values, seed, f"{path.name} trial {t.number}",
+                                                              tomli_w.dumps))
+            finish(batch)
+            if cfg.progress:
+                n_fail = sum(bool(t.user_attrs.get("failed")) for t in study.get_trials(deepcopy=False))
+                print(f"search: {done + len(batch)}/{cfg.budget} runs, {n_fail} failures", file=sys.stderr)
     trials = trials_frame(study)
     all_jobs = make_jobs(sorted(str(p) for p in (out / "trials").glob("t*.toml")), [cfg.controller], [seed],
                          duration_s=cfg.duration_s, validate=False)
@@ -229,6 +231,26 @@ def run_search(cfg: SearchConfig) -> pd.DataFrame:
     trials.to_csv(out / "trials.csv", index=False)
     write_search_report(out, trials, cfg, nominal.name, threshold)
     return trials
+
+
+def study_storage(db: Path) -> Any:
+    """The study's SQLite storage in write-ahead-log mode with ``synchronous=NORMAL``: a trial's writes are not
+    each flushed to disk (a third of the optimizer's time in a search here); a crash of the search loses
+    nothing, a power cut at most the last trials' records, which a resumed search runs again."""
+    import optuna
+    from sqlalchemy import event
+
+    storage = optuna.storages.RDBStorage(f"sqlite:///{db}")
+
+    def on_connect(conn: Any, _record: Any) -> None:
+        cur = conn.cursor()
+        cur.execute("PRAGMA journal_mode=WAL")
+        cur.execute("PRAGMA synchronous=NORMAL")
+        cur.close()
+
+    event.listen(storage.engine, "connect", on_connect)
+    storage.engine.dispose()  # connections opened while the storage was set up reopen with the settings
+    return storage
 
 
 def trials_frame(study: Any) -> pd.DataFrame:

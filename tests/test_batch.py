@@ -264,3 +264,26 @@ def test_small_suite_of_our_own_and_cli_errors(tmp_path: Path) -> None:
                               capture_output=True, text=True, timeout=60)
         assert proc.returncode == 2, (args, proc.stderr)
         assert proc.stderr.startswith("cosim: error: ") and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+
+
+def test_kept_workers_serve_several_batches_with_the_results_of_fresh_ones(tmp_path: Path) -> None:
+    """Within ``kept_workers()`` the second batch (another folder) reuses the first one's processes, and every
+    run's summary and trace equal those of a batch with fresh workers."""
+    from cosim.batch.local import kept_workers
+
+    a = make_jobs([SCN], ["tracking"], [0, 1], duration_s=8.0)
+    b = make_jobs([SCN], ["fusion", "tracking"], [2], duration_s=8.0)
+    with kept_workers() as kept:
+        ka = run_batch(a, tmp_path / "ka", workers=2, progress=False)
+        kb = run_batch(b, tmp_path / "kb", workers=2, progress=False)
+        assert kept.started == 2 and len(kept.idle) == 2  # started once, idle between batches
+        pids = {w.proc.pid for w in kept.idle}
+    assert all(pid not in {p.pid for p in __import__("multiprocessing").active_children()} for pid in pids)
+    fa = run_batch(a, tmp_path / "fa", workers=2, progress=False)
+    fb = run_batch(b, tmp_path / "fb", workers=2, progress=False)
+    drop = ["wall_time_s"]
+    for kept_s, fresh_s, jobs, kd, fd in ((ka, fa, a, "ka", "fa"), (kb, fb, b, "kb", "fb")):
+        pd.testing.assert_frame_equal(kept_s.drop(columns=drop), fresh_s.drop(columns=drop))
+        for j in jobs:
+            pd.testing.assert_frame_equal(pd.read_parquet(run_dir(tmp_path / kd, j) / "trace.parquet"),
+                                          pd.read_parquet(run_dir(tmp_path / fd, j) / "trace.parquet"))

@@ -67,13 +67,16 @@ def run_batch(
     resume: bool = False,
     progress: bool = True,
     max_tasks_per_child: int | None = DEFAULT_MAX_TASKS_PER_CHILD,
+    note_strays: bool = True,
 ) -> pd.DataFrame:
     """Run every job (crash-isolated, in worker processes) and return the batch's summary, one row per job.
 
     Each run's result goes to ``out_dir/runs/<run_id>/`` as it finishes; failed runs get a summary with
     status ``failed`` and the reason. ``out_dir/summary.parquet`` is written at the end (also after an
     interrupt, with the runs finished so far). ``summary.attrs["timings"]`` holds the per-run timing
-    breakdown of the runs executed by this call (also written to ``out_dir/timings.csv``).
+    breakdown of the runs executed by this call (also written to ``out_dir/timings.csv``). ``note_strays``:
+    with ``resume``, say which run folders of ``out_dir`` belong to none of ``jobs`` (a search's rounds share
+    one folder, so it turns this off).
     """
     if backend not in ("local", "ray"):
         raise ValueError(f"unknown backend {backend!r}; known: local, ray")
@@ -83,7 +86,7 @@ def run_batch(
     check_writable(out)
     with locked_folder(out):
         return _run_locked(jobs, out, workers, backend, ray_address, timeout_s, resume, progress,
-                           max_tasks_per_child)
+                           max_tasks_per_child, note_strays)
 
 
 def resume_plan(out: Path, jobs: Sequence[Job]) -> tuple[list[Job], dict[str, list[str]]]:
@@ -102,7 +105,7 @@ def resume_plan(out: Path, jobs: Sequence[Job]) -> tuple[list[Job], dict[str, li
 
 def _run_locked(jobs: Sequence[Job], out: Path, workers: int | None, backend: str, ray_address: str | None,
                 timeout_s: float | None, resume: bool, progress: bool,
-                max_tasks_per_child: int | None) -> pd.DataFrame:
+                max_tasks_per_child: int | None, note_strays: bool = True) -> pd.DataFrame:
     jobs = dedupe(jobs)
     n_workers = workers or os.cpu_count() or 1
     todo = list(jobs)
@@ -112,7 +115,7 @@ def _run_locked(jobs: Sequence[Job], out: Path, workers: int | None, backend: st
             print(f"resume: rerunning {len(ids)} run(s): {reason}: {', '.join(ids[:3])}"
                   f"{', ...' if len(ids) > 3 else ''}", file=sys.stderr)
         known = {j.run_id for j in jobs}
-        strays = [d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known]
+        strays = [d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known] if note_strays else []
         if strays:
             print(f"resume: {len(strays)} run folder(s) in {out / 'runs'} belong to other inputs (a changed "
                   f"scenario file?) and are left out of the summary: {', '.join(strays[:3])}"

@@ -22,7 +22,7 @@ import sys
 import time
 import traceback
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,7 +32,7 @@ from cosim.batch.jobs import Job, ResultWriteError, execute_job, install_timers,
 from cosim.runner import OutputError
 
 
-def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
+def _worker_main(conn: mpc.Connection) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the supervisor decides when workers stop
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # a forked worker has the supervisor's handler: not ours
     t0 = time.perf_counter()
@@ -54,6 +54,7 @@ def _worker_main(conn: mpc.Connection, out_dir: str) -> None:
             return  # the supervisor is gone
         if job is None:
             return
+        job, out_dir = job  # (Job, output folder): a kept worker serves batches of several folders
         try:
             summary, timings, _ = execute_job(job, out_dir)
             msg: tuple[Any, ...] = ("done", summary, timings)
@@ -124,10 +125,9 @@ def _signal_reason(exitcode: int | None) -> str:
 
 
 class _Worker:
-    def __init__(self, ctx: Any, out_dir: Path, idx: int) -> None:
+    def __init__(self, ctx: Any, idx: int) -> None:
         self.conn, child = ctx.Pipe(duplex=True)
-        self.proc = ctx.Process(target=_worker_main, args=(child, str(out_dir)), name=f"cosim-batch-{idx}",
-                                daemon=True)
+        self.proc = ctx.Process(target=_worker_main, args=(child,), name=f"cosim-batch-{idx}", daemon=True)
         self.t_spawn = time.perf_counter()
         self.proc.start()
         child.close()
@@ -142,9 +142,9 @@ class _Worker:
     def alive(self) -> bool:
         return self.proc.exitcode is None
 
-    def dispatch(self, job: Job) -> None:
+    def dispatch(self, job: Job, out_dir: Path) -> None:
         self.job, self.t_job = job, time.perf_counter()
-        self.conn.send(job)
+        self.conn.send((job, str(out_dir)))
 
     def kill(self) -> None:
         with contextlib.suppress(Exception):
@@ -163,6 +163,47 @@ class _Worker:
             self.conn.close()
 
 
+class KeptWorkers:
+    """Idle workers handed from one :func:`run_local` call to the next (see :func:`kept_workers`)."""
+
+    def __init__(self) -> None:
+        self.idle: list[_Worker] = []
+        self.started = 0  # worker processes started while this was active (the reuse is tested by it)
+
+    def take(self, n: int) -> list[_Worker]:
+        """Up to ``n`` live idle workers."""
+        out: list[_Worker] = []
+        while self.idle and len(out) < n:
+            w = self.idle.pop()
+            if w.alive and w.job is None:
+                out.append(w)
+            else:
+                w.kill()
+        return out
+
+    def close(self) -> None:
+        for w in self.idle:
+            w.retire()
+        self.idle = []
+
+
+_kept: KeptWorkers | None = None
+
+
+@contextlib.contextmanager
+def kept_workers() -> Iterator[KeptWorkers]:
+    """Within this block, the local backend's workers outlive each batch: the next batch (of any folder) takes
+    the idle ones instead of starting processes. ``cosim search`` runs its rounds so. Results do not change:
+    a worker runs each job from its own inputs, as a fresh one would (tested)."""
+    global _kept
+    prev, _kept = _kept, KeptWorkers()
+    try:
+        yield _kept
+    finally:
+        kept, _kept = _kept, prev
+        kept.close()
+
+
 def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float | None,
               max_tasks_per_child: int | None, on_done: OnDone, on_failed: OnFailed) -> None:
     """Run ``jobs`` in ``workers`` crash-isolated processes; each worker writes its run's files."""
@@ -170,18 +211,24 @@ def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float
     pending = deque(jobs)
     pool: list[_Worker] = []
     counter = 0
+    kept = _kept
 
     def spawn() -> _Worker:
         nonlocal counter
         counter += 1
-        return _Worker(ctx, out_dir, counter)
+        if kept is not None:
+            kept.started += 1
+        return _Worker(ctx, counter)
 
+    finished = False
     try:
-        pool = [spawn() for _ in range(min(workers, len(pending)))]
+        n = min(workers, len(pending))
+        pool = kept.take(n) if kept is not None else []
+        pool += [spawn() for _ in range(n - len(pool))]
         while pending or any(w.job is not None for w in pool):
             for w in pool:
                 if w.job is None and pending and w.alive:
-                    w.dispatch(pending.popleft())
+                    w.dispatch(pending.popleft(), out_dir)
             waitables: list[Any] = [w.conn for w in pool] + [w.proc.sentinel for w in pool]
             mpc.wait(waitables, timeout=0.2)
             now = time.perf_counter()
@@ -235,7 +282,11 @@ def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float
             pool = [w for w in pool if w.alive or w.job is not None]
             if pending and not pool:
                 pool = [spawn()]
+        finished = True
     finally:
+        if finished and kept is not None:  # every job is done: the idle workers wait for the next batch
+            kept.idle += [w for w in pool if w.alive and w.job is None]
+            pool = [w for w in pool if w not in kept.idle]
         # idle workers have written everything they finished: stopping them is safe and fast (no interpreter
         # shutdown to wait for); busy ones (an interrupt) lose only their unfinished run
         for w in pool:
