@@ -58,6 +58,40 @@ def measure(workers: int, runs: int, duration: float, controller: str, scenario:
     }
 
 
+def sumo_start_vs_load(scenario: str = "oval_traffic30", repeats: int = 10) -> tuple[float, float]:
+    """Seconds (medians) to start SUMO on ``scenario`` and close it, against ``libsumo.load`` of the same
+    command into a running simulation (what keeping SUMO between runs would do), each with its first step."""
+    import statistics
+
+    import libsumo
+
+    from cosim.scenario import load_scenario
+    from cosim.session import SumoSession
+    from cosim.tracks import load_track
+
+    scn = load_scenario(scenario)
+    session = SumoSession(scn, load_track(scn.track, scn.loop_edges), 0, 4.5, 1.8)
+    with tempfile.TemporaryDirectory(prefix="cosim-bench-") as tmp:
+        cmd = session._command(session._write_routes(Path(tmp)))
+        fresh, loaded = [], []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            libsumo.start(cmd)
+            libsumo.simulationStep()
+            libsumo.close()
+            fresh.append(time.perf_counter() - t0)
+        libsumo.start(cmd)
+        try:
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                libsumo.load(cmd[1:])
+                libsumo.simulationStep()
+                loaded.append(time.perf_counter() - t0)
+        finally:
+            libsumo.close()
+    return statistics.median(fresh), statistics.median(loaded)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=8)

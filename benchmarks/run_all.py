@@ -170,10 +170,11 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
     from cosim import geometry
 
     steps = cfg.cosim_steps
-    runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": [], "numpy_rays": []}
-                                               for n in cfg.vehicles}
+    runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": [], "numpy_rays": [],
+                                                   "python_step": []} for n in cfg.vehicles}
     scns = {n: bench_scenario(n, steps) for n in cfg.vehicles}
     compiled = geometry._rays
+    step_users = _step_users()
     for _ in range(cfg.cosim_repeats):  # interleaved: a load change hits the figure and its baseline alike
         for n in cfg.vehicles:
             r = runs[n]
@@ -185,6 +186,9 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
                     r["numpy_rays"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
                 finally:
                     geometry._rays = compiled
+            if step_users and n == PROFILE_VEHICLES:  # before cosim/_step.c: the Python step arithmetic
+                with without_compiled_step(step_users):
+                    r["python_step"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
             with contextlib.redirect_stdout(io.StringIO()):  # TraCI's "Retrying in 1 seconds" while connecting
                 r["traci"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER, backend="traci"))
     out = {}
@@ -194,6 +198,11 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
         goal = n == PROFILE_VEHICLES
         res.add("cosim", f"{n} veh: co-sim (fusion, libsumo)", c, "steps/s", "bare libsumo, same traffic", b,
                 c / b, ">= 0.5" if goal else "", (c / b >= 0.5) if goal else None, headline=True)
+        if runs[n]["python_step"]:
+            u = median(runs[n]["python_step"])
+            res.add("cosim", f"{n} veh: co-sim with the Python step arithmetic (before cosim/_step.c)", u,
+                    "steps/s", "bare libsumo, same traffic", b, u / b,
+                    note=f"the compiled step makes the step {c / u:.2f}x faster", headline=True)
         if runs[n]["numpy_rays"]:
             u = median(runs[n]["numpy_rays"])
             res.add("cosim", f"{n} veh: co-sim with the numpy range finders (before the C loop)", u, "steps/s",
@@ -203,6 +212,27 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
                 t / c, note=f"libsumo is {c / t:.1f}x faster", headline=n == PROFILE_VEHICLES)
     res.add("cosim", "steps per run / repeats (median)", f"{steps} / {cfg.cosim_repeats}")
     return out
+
+
+def _step_users() -> list[Any]:
+    """The modules that call the compiled step arithmetic (cosim/_step.c); empty when it is not built."""
+    from cosim import collisions, dynamics, geometry, sensors, session, world
+
+    mods = [dynamics, collisions, sensors, world, geometry, session]
+    return mods if all(getattr(m, "_step", None) is not None for m in mods) else []
+
+
+@contextlib.contextmanager
+def without_compiled_step(mods: list[Any]):
+    """The Python versions of the step arithmetic (each module's fallback), for a before/after figure."""
+    saved = [m._step for m in mods]
+    for m in mods:
+        m._step = None
+    try:
+        yield
+    finally:
+        for m, s in zip(mods, saved, strict=True):
+            m._step = s
 
 
 # --------------------------------------------------------------------------------------------- 2. latency
@@ -567,6 +597,12 @@ def section_batch(res: Results, cfg: Settings) -> None:
                 headline=v != v0, note=f"{steps_v:.0f} steps simulated" + (f", {lost} run(s) lost" if lost else ""))
         steps = median([m["sim_steps_per_s_per_worker"] for m in info[(2, mid, v)]])
         res.add("batch", f"  {v} veh: sim steps/s per worker", steps, "steps/s")
+    from benchmarks.batch_throughput import sumo_start_vs_load
+
+    fresh, loaded = sumo_start_vs_load()
+    res.add("batch", "SUMO kept between runs: libsumo.load + first step", loaded * 1e3, "ms",
+            "start + first step + close", fresh * 1e3, loaded / fresh, headline=True,
+            note="what a worker keeping SUMO would save per run")
     res.add("batch", "repeats (median)", str(cfg.batch_repeats))
 
 
