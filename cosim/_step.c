@@ -18,6 +18,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <float.h>
+#include <structmember.h>
 #include <math.h>
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -926,6 +927,42 @@ done:
     return out;
 }
 
+/* ------------------------------------------------------------------------------------------ records */
+/* record(cls, members, *values): an instance of ``cls`` (a frozen dataclass with __slots__) whose slot
+ * ``members[i]`` (member descriptors, in field order) holds ``values[i]``: what cls(*values) builds, without
+ * the per-field object.__setattr__ of a frozen dataclass's __init__ (see cosim.records). */
+static PyObject *record(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs < 2 || !PyType_Check(args[0]) || !PyTuple_Check(args[1])) {
+        PyErr_SetString(PyExc_TypeError, "record(cls, members, *values)");
+        return NULL;
+    }
+    PyTypeObject *tp = (PyTypeObject *)args[0];
+    PyObject *members = args[1];
+    const Py_ssize_t n = PyTuple_GET_SIZE(members);
+    if (nargs - 2 != n) {
+        PyErr_Format(PyExc_TypeError, "record: %zd values for %zd fields", nargs - 2, n);
+        return NULL;
+    }
+    PyObject *obj = tp->tp_alloc(tp, 0);
+    if (obj == NULL) {
+        return NULL;
+    }
+    for (Py_ssize_t i = 0; i < n; i++) {
+        PyObject *d = PyTuple_GET_ITEM(members, i);
+        if (!Py_IS_TYPE(d, &PyMemberDescr_Type) || PyDescr_TYPE(d) != tp) {
+            Py_DECREF(obj);
+            PyErr_SetString(PyExc_TypeError, "record: members must be the slots of cls");
+            return NULL;
+        }
+        if (PyMember_SetOne((char *)obj, ((PyMemberDescrObject *)d)->d_member, args[2 + i]) < 0) {
+            Py_DECREF(obj);
+            return NULL;
+        }
+    }
+    return obj;
+}
+
 static PyObject *hypot_(PyObject *self, PyObject *args) {
     double a, b;
     (void)self;
@@ -942,6 +979,7 @@ static PyMethodDef methods[] = {
     {"nearby", nearby, METH_VARARGS, "Body-frame rows of the close vehicles (cosim.world)."},
     {"walk", walk, METH_VARARGS, "The local projection walk (cosim.geometry.Track._walk)."},
     {"neighbours", neighbours, METH_VARARGS, "Neighbours from a context subscription (cosim.session)."},
+    {"record", (PyCFunction)(void (*)(void))record, METH_FASTCALL, "A frozen slots dataclass instance (cosim.records)."},
     {"hypot", hypot_, METH_VARARGS, "Python's math.hypot of two floats, as the other functions use it."},
     {NULL, NULL, 0, NULL},
 };

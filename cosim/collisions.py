@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from cosim.records import constructor
 from cosim.session import Neighbours
 
 try:  # the compiled contacts (cosim/_step.c, built by pip install); the Python version otherwise
@@ -158,6 +159,8 @@ class Contact:
     contact_types: tuple[str, ...] = ()  # one of CONTACT_TYPES per partner
 
 
+_new_contact = constructor(Contact)
+
 CONTACT_TYPES = ("ego_front", "ego_rear", "side")
 """``ego_front``: the ego's front into the other's rear; ``ego_rear``: the other's front into the ego's rear;
 ``side``: any contact on a flank (side-swipe, a cut-in's door into the ego's corner)."""
@@ -195,8 +198,8 @@ def check_contacts(ego: Box, ego_vx: float, ego_vy: float, nb: Neighbours, exact
         if out is not None:
             gaps, idx, rel, kinds, best_gap, best_i, ttc = out
             ids = nb.ids
-            return Contact(tuple([ids[i] for i in idx]), best_gap, ids[best_i] if best_i >= 0 else "", ttc,
-                           tuple(rel), gaps, tuple([CONTACT_TYPES[k] for k in kinds]))
+            return _new_contact(tuple([ids[i] for i in idx]), best_gap, ids[best_i] if best_i >= 0 else "", ttc,
+                                tuple(rel), gaps, tuple([CONTACT_TYPES[k] for k in kinds]))
     return _check_contacts_py(ego, ego_vx, ego_vy, nb, exact_margin_m)
 
 

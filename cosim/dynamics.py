@@ -38,6 +38,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
+from cosim.records import constructor
+
 try:  # the compiled single-track step (cosim/_step.c, built by pip install); the Python one otherwise
     import cosim._step as _step
 except ImportError:  # pragma: no cover - a source checkout without the build
@@ -210,6 +212,9 @@ class VehicleState:
         return self.x + d * math.cos(self.yaw), self.y + d * math.sin(self.yaw)
 
 
+_new_state = constructor(VehicleState)
+
+
 def initial_state(params: VehicleParams, x: float, y: float, yaw: float, speed: float = 0.0) -> VehicleState:
     """State driving straight at ``speed`` [m/s] with wheels rolling, the gear the gearbox would pick."""
     if not (math.isfinite(speed) and speed >= 0.0):
@@ -281,7 +286,7 @@ def step(params: VehicleParams, state: VehicleState, steer_cmd: float, accel_cmd
         out = _step.single_track(_packed(params), state.x, state.y, state.yaw, state.vx, state.vy, state.yaw_rate,
                                  int(state.gear), w[0], w[1], w[2], w[3], state.steer_angle, steer_cmd, accel_cmd, dt)
         if out is not None:  # None: a non-finite value, which the Python version handles
-            return VehicleState(*out)
+            return _new_state(*out)
     return _step_py(params, state, steer_cmd, accel_cmd, dt)
 
 

@@ -26,6 +26,8 @@ from typing import Any, cast
 
 import numpy as np
 
+from cosim.records import constructor
+
 try:  # the compiled inner loop of the range finders (cosim/_rays.c, built by pip install); numpy otherwise
     import cosim._rays as _rays
 except ImportError:  # pragma: no cover - a source tree without the built extension
@@ -64,6 +66,9 @@ class Projection:
     heading_error: float
     curvature: float
     segment: int
+
+
+_new_projection = constructor(Projection)  # Projection(...), faster (cosim.records)
 
 
 @dataclass(frozen=True, slots=True)
@@ -394,7 +399,7 @@ class Track:
         h = self._head_list[i] + t * self._dhead_list[i]
         k0 = self._kappa_list[i]
         k1 = self._kappa_list[(i + 1) % self._n]
-        return Projection(s, e, (h - yaw + math.pi) % TWO_PI - math.pi, k0 + t * (k1 - k0), i)
+        return _new_projection(s, e, (h - yaw + math.pi) % TWO_PI - math.pi, k0 + t * (k1 - k0), i)
 
     # ------------------------------------------------------------------ queries along s
     def pose_at(self, s: float, e: float = 0.0) -> tuple[float, float, float]:

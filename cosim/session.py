@@ -29,6 +29,7 @@ import numpy as np
 import sumolib
 
 from cosim.geometry import Track
+from cosim.records import constructor
 from cosim.scenario import Scenario, ego_vclass, traffic_vclass
 
 try:  # the compiled neighbour read (cosim/_step.c, built by pip install); the Python loop otherwise
@@ -74,6 +75,9 @@ class Neighbours:
 
     def __len__(self) -> int:
         return len(self.ids)
+
+
+_new_neighbours = constructor(Neighbours)
 
 
 def sumo_angle_to_yaw(angle_deg: float) -> float:
@@ -381,7 +385,7 @@ class SumoSession:
         if _step is not None:  # the compiled port (cosim/_step.c, bit-identical); None: a size not cached yet
             got = _step.neighbours(res, EGO_ID, self._sizes, c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED)
             if got is not None:
-                return Neighbours(*got)
+                return _new_neighbours(*got)
         return self._neighbours_py(res)
 
     def _neighbours_py(self, res: dict[str, Any]) -> Neighbours:

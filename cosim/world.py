@@ -30,6 +30,7 @@ from agents.base import DEFAULT_REQUIREMENTS, Requirements
 from cosim import dynamics
 from cosim.collisions import Box, Contact, EventMonitor, check_contacts
 from cosim.geometry import Projection, Track
+from cosim.records import constructor
 from cosim.scenario import Scenario, check_against_track
 from cosim.sensors import (
     FOCUS,
@@ -76,6 +77,10 @@ class Snapshot:
     def offroad(self) -> bool:
         return abs(self.sensors.track_pos) > 1.0
 
+
+_new_snapshot = constructor(Snapshot)
+_new_sensors = constructor(TorcsSensors)
+_new_frame = constructor(Frame)
 
 STAGES: tuple[str, ...] = (
     "dynamics", "move", "sumo_step", "events",  # World.step before the observation
@@ -260,7 +265,7 @@ class World:
         contact = self._contacts(st, nb)
         clock.lap("contacts")
         t = self.session.time - self._t0
-        frame = Frame(t, st, proj, self.track, nb, contact)
+        frame = _new_frame(t, st, proj, self.track, nb, contact)
         rays = {r.name: r.measure(frame) for r in self._rays}
         clock.lap("rays")
         opponents = OPPONENTS.measure(frame)
@@ -270,7 +275,7 @@ class World:
         sumo_partners = self.session.sumo_collisions() if contact.partners else []
         new_col, new_off = self.monitor.update(t, contact, sumo_partners, sensors.track_pos)
         clock.lap("monitor")
-        snap = Snapshot(
+        snap = _new_snapshot(
             time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,
             new_offroad=new_off, progress_m=self._progress, laps=self._progress / self.track.length, steer=steer,
             accel=accel, invalid_input=invalid, fired_events=fired,
@@ -297,7 +302,7 @@ class World:
         nearby, nearby_v = _nearby(st, nb, f.contact.gaps)
         readings = {k: v for k, v in rays.items() if k not in (RANGE_FINDERS.name, FOCUS.name)}  # rays of your own
         readings.update((x.name, x.measure(f)) for x in self._others)
-        return TorcsSensors(
+        return _new_sensors(
             angle=proj.heading_error,
             track_pos=proj.e / (0.5 * self.track.width_at(proj.s)),  # against the local borders
             track=rays.get(RANGE_FINDERS.name, self._no_track),

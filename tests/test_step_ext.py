@@ -190,3 +190,46 @@ def test_a_sumo_episode_is_identical_with_and_without_the_extension(monkeypatch:
     assert len(fast) == len(slow) == 400
     assert all(same_snapshot(a, b) for a, b in zip(fast, slow, strict=True))
     assert any(s.sensors.nearby for s in fast) and any(s.contact.gaps for s in fast)
+
+
+def test_fast_record_constructors_build_the_classes_objects(monkeypatch: pytest.MonkeyPatch) -> None:
+    import pickle
+
+    from cosim import records
+    from cosim.geometry import Projection
+    from cosim.sensors import Frame, TorcsSensors
+
+    st = dynamics.VehicleState(1.0, 2.0, 0.3, 4.0, 0.1, 0.01, 2, 3000.0, (1.0, 2.0, 3.0, 4.0), 0.05)
+    nb = Neighbours(("a",), (1.0,), (2.0,), (0.1,), (3.0,), (4.5,), (1.8,))
+    proj = Projection(10.0, 0.5, 0.01, 0.002, 3)
+    contact = collisions.Contact(("a",), 0.0, "a", 1.5, (2.0,), (0.0,), ("side",))
+    sensors_kw = dict(angle=0.1, track_pos=0.2, track=np.zeros(19), opponents=np.zeros(36), speed_x=1.0,
+                      speed_y=0.0, speed_z=0.0, rpm=1000.0, wheel_spin_vel=np.zeros(4), gear=1)
+    cases = [
+        (dynamics.VehicleState, (1.0, 2.0, 0.3), {"vx": 4.0, "gear": 3}),
+        (Neighbours, tuple(getattr(nb, k) for k in nb.__slots__), {}),
+        (Projection, (10.0, 0.5, 0.01, 0.002, 3), {}),
+        (collisions.Contact, (("a",), 0.0, "a", 1.5, (2.0,)), {}),
+        (TorcsSensors, (), sensors_kw),
+        (Frame, (0.5, st, proj, None, nb, contact), {}),
+    ]
+    for cls, args, kw in cases:
+        make = records.constructor(cls)
+        assert make is not cls  # the compiled builder is in use
+        a, b = make(*args, **kw), cls(*args, **kw)
+        assert type(a) is cls and repr(a) == repr(b)
+        assert pickle.loads(pickle.dumps(a)).__repr__() == repr(b)
+        with pytest.raises(dataclasses_frozen()):
+            a.__setattr__(cls.__slots__[0], 1)
+    s1, s2 = records.constructor(TorcsSensors)(**sensors_kw), records.constructor(TorcsSensors)(**sensors_kw)
+    assert s1.extras == {} and s1.extras is not s2.extras  # default factories: a fresh one each time
+    with pytest.raises(TypeError):
+        records.constructor(TorcsSensors)(angle=0.1)  # missing fields: the class's own error kind
+    monkeypatch.setattr(records, "_step", None)
+    assert records.constructor(TorcsSensors) is TorcsSensors  # no extension: the class itself
+
+
+def dataclasses_frozen() -> type[Exception]:
+    import dataclasses
+
+    return dataclasses.FrozenInstanceError
