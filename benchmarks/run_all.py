@@ -200,7 +200,7 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
                 c / b, ">= 0.5" if goal else "", (c / b >= 0.5) if goal else None, headline=True)
         if runs[n]["python_step"]:
             u = median(runs[n]["python_step"])
-            res.add("cosim", f"{n} veh: co-sim with the Python step arithmetic (before cosim/_step.c)", u,
+            res.add("cosim", f"{n} veh: co-sim with the Python step arithmetic and records (before cosim/_step.c)", u,
                     "steps/s", "bare libsumo, same traffic", b, u / b,
                     note=f"the compiled step makes the step {c / u:.2f}x faster", headline=True)
         if runs[n]["numpy_rays"]:
@@ -224,15 +224,21 @@ def _step_users() -> list[Any]:
 
 @contextlib.contextmanager
 def without_compiled_step(mods: list[Any]):
-    """The Python versions of the step arithmetic (each module's fallback), for a before/after figure."""
-    saved = [m._step for m in mods]
+    """The Python versions of the step arithmetic (each module's fallback) and the records' own classes, for
+    a before/after figure."""
+    saved = [dict(vars(m)) for m in mods]
     for m in mods:
         m._step = None
+        for name, fn in list(vars(m).items()):
+            if name.startswith("_new_") and hasattr(fn, "record_class"):
+                setattr(m, name, fn.record_class)
     try:
         yield
     finally:
-        for m, s in zip(mods, saved, strict=True):
-            m._step = s
+        for m, old in zip(mods, saved, strict=True):
+            for name, value in old.items():
+                if name == "_step" or name.startswith("_new_"):
+                    setattr(m, name, value)
 
 
 # --------------------------------------------------------------------------------------------- 2. latency

@@ -53,4 +53,5 @@ def constructor(cls: type[T]) -> Callable[..., T]:
     exec(src, env)  # noqa: S102 - generated from the dataclass's own field names, as dataclasses does
     fn = env[f"new_{cls.__name__}"]
     fn.__doc__ = f"{cls.__name__}(...), built by cosim.records.constructor."
+    fn.record_class = cls  # what it builds (benchmarks swap the class back in for a before/after figure)
     return cast("Callable[..., T]", fn)
