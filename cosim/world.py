@@ -30,6 +30,7 @@ from agents.base import DEFAULT_REQUIREMENTS, Requirements
 from cosim import dynamics
 from cosim.collisions import Box, Contact, EventMonitor, check_contacts
 from cosim.geometry import Projection, Track
+from cosim.records import constructor
 from cosim.scenario import Scenario, check_against_track
 from cosim.sensors import (
     FOCUS,
@@ -44,6 +45,11 @@ from cosim.sensors import (
 )
 from cosim.session import EGO_ID, Neighbours, SumoSession
 from cosim.tracks import load_track
+
+try:  # the compiled nearby rows (cosim/_step.c, built by pip install); the Python loop otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
 
 MPS_TO_KMH = 3.6
 
@@ -72,6 +78,10 @@ class Snapshot:
         return abs(self.sensors.track_pos) > 1.0
 
 
+_new_snapshot = constructor(Snapshot)
+_new_sensors = constructor(TorcsSensors)
+_new_frame = constructor(Frame)
+
 STAGES: tuple[str, ...] = (
     "dynamics", "move", "sumo_step", "events",  # World.step before the observation
     "neighbours", "projection", "contacts", "rays", "sectors", "sensors", "monitor", "snapshot",  # _observe
@@ -95,6 +105,36 @@ class _Clock:
             now = time.perf_counter()
             self.hook(stage, now - self.last)
             self.last = now
+
+
+def _nearby(st: dynamics.VehicleState, nb: Neighbours, gaps: tuple[float, ...]) -> tuple[
+        tuple[tuple[float, float, float], ...], tuple[tuple[float, float], ...]]:
+    """``TorcsSensors.nearby`` and ``nearby_velocity``: each vehicle with a gap below ``NEARBY_RANGE_M`` in the
+    ego's body frame, (x forward, y left, gap) [m] and its velocity relative to the ego (vx, vy) [m/s].
+
+    The compiled port (cosim/_step.c, bit-identical) when it is built, else :func:`_nearby_py`.
+    """
+    if _step is not None:
+        out = _step.nearby(st.x, st.y, st.yaw, st.vx, st.vy, gaps, nb.x, nb.y, nb.yaw, nb.speed, NEARBY_RANGE_M)
+        if out is not None:  # None: a non-finite value, which the Python version handles
+            return cast("tuple[tuple[tuple[float, float, float], ...], tuple[tuple[float, float], ...]]", out)
+    return _nearby_py(st, nb, gaps)
+
+
+def _nearby_py(st: dynamics.VehicleState, nb: Neighbours, gaps: tuple[float, ...]) -> tuple[
+        tuple[tuple[float, float, float], ...], tuple[tuple[float, float], ...]]:
+    """:func:`_nearby` in plain Python floats: the reference and the fallback."""
+    c, s = math.cos(st.yaw), math.sin(st.yaw)
+    evx, evy = st.vx * c - st.vy * s, st.vx * s + st.vy * c  # ego velocity, world frame [m/s]
+    nearby, nearby_v = [], []
+    for i, g in enumerate(gaps):
+        if not g < NEARBY_RANGE_M:
+            continue
+        dx, dy = nb.x[i] - st.x, nb.y[i] - st.y
+        nearby.append((dx * c + dy * s, dy * c - dx * s, g))
+        rvx, rvy = nb.speed[i] * math.cos(nb.yaw[i]) - evx, nb.speed[i] * math.sin(nb.yaw[i]) - evy
+        nearby_v.append((rvx * c + rvy * s, rvy * c - rvx * s))
+    return tuple(nearby), tuple(nearby_v)
 
 
 def _sanitise(cmd: float) -> tuple[float, bool]:
@@ -225,7 +265,7 @@ class World:
         contact = self._contacts(st, nb)
         clock.lap("contacts")
         t = self.session.time - self._t0
-        frame = Frame(t, st, proj, self.track, nb, contact)
+        frame = _new_frame(t, st, proj, self.track, nb, contact)
         rays = {r.name: r.measure(frame) for r in self._rays}
         clock.lap("rays")
         opponents = OPPONENTS.measure(frame)
@@ -235,7 +275,7 @@ class World:
         sumo_partners = self.session.sumo_collisions() if contact.partners else []
         new_col, new_off = self.monitor.update(t, contact, sumo_partners, sensors.track_pos)
         clock.lap("monitor")
-        snap = Snapshot(
+        snap = _new_snapshot(
             time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,
             new_offroad=new_off, progress_m=self._progress, laps=self._progress / self.track.length, steer=steer,
             accel=accel, invalid_input=invalid, fired_events=fired,
@@ -259,18 +299,10 @@ class World:
     def _sensors(self, f: Frame, rays: dict[str, np.ndarray], opponents: np.ndarray, invalid: bool) -> TorcsSensors:
         """The TORCS sensors of this step; the requested non-ray sensors measured into ``readings``."""
         st, nb, proj = f.state, f.neighbours, f.proj
-        c, s = math.cos(st.yaw), math.sin(st.yaw)
-        evx, evy = st.vx * c - st.vy * s, st.vx * s + st.vy * c  # ego velocity, world frame [m/s]
-        near = [i for i, g in enumerate(f.contact.gaps) if g < NEARBY_RANGE_M]
-        nearby, nearby_v = [], []
-        for i in near:
-            dx, dy = nb.x[i] - st.x, nb.y[i] - st.y
-            nearby.append((dx * c + dy * s, dy * c - dx * s, f.contact.gaps[i]))
-            rvx, rvy = nb.speed[i] * math.cos(nb.yaw[i]) - evx, nb.speed[i] * math.sin(nb.yaw[i]) - evy
-            nearby_v.append((rvx * c + rvy * s, rvy * c - rvx * s))
+        nearby, nearby_v = _nearby(st, nb, f.contact.gaps)
         readings = {k: v for k, v in rays.items() if k not in (RANGE_FINDERS.name, FOCUS.name)}  # rays of your own
         readings.update((x.name, x.measure(f)) for x in self._others)
-        return TorcsSensors(
+        return _new_sensors(
             angle=proj.heading_error,
             track_pos=proj.e / (0.5 * self.track.width_at(proj.s)),  # against the local borders
             track=rays.get(RANGE_FINDERS.name, self._no_track),
@@ -284,9 +316,9 @@ class World:
             focus=rays.get(FOCUS.name),
             dist_from_start=self._progress,
             valid=not invalid,
-            nearby=tuple(nearby),
+            nearby=nearby,
             track_s_m=proj.s,
-            nearby_velocity=tuple(nearby_v),
+            nearby_velocity=nearby_v,
             readings=readings,
         )
 
