@@ -55,6 +55,9 @@ from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
 from cosim.sensors import TorcsSensors
 
+# fusion_safe's curve profile: 0.75 mu g laterally (the friction circle's 25 % reserve on it leaves 0.35 mu g of
+# braking at the profile's speed) and 4.5 m/s^2 planned braking; the speed-profile variants keep the defaults
+FUSION_SAFE_PROFILE = SpeedProfileParams(lat_share=0.75, a_brake_mps2=4.5)
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
 OTHER_WIDTH_M = 1.8  # body width assumed for the other vehicles [m] (SUMO's vehicles here)
 OTHER_LENGTH_M = 4.5
@@ -82,7 +85,15 @@ class SafetyParams:
     sees a car whose centre crossed a lane line as in the next lane, and moves into the lane it left; a
     margin of half a lane or more turns the band off). Lane choice (MOBIL-style, :class:`agents.safety.LaneChooser`): ``lane_gain_mps2``
     the acceleration gain that makes it leave the axis for a lane, ``lane_b_safe_mps2`` the braking it may
-    impose on a new follower, ``lane_hold_s`` the time between changes. ``profile``: the curve speed profile.
+    impose on a new follower, ``lane_hold_s`` the time between changes. ``off_axis_policy_steer`` in [0, 1]:
+    the policy's share of its own steering term while the reference is a lane off the axis (the rest is path
+    tracking's steering toward that lane): the policy steers by its range finders toward the road's axis,
+    which it cannot be told to leave, so at 1 it holds the ego about 1 m short of the lane it moved to.
+    ``lane_change_rate_mps``: the peak lateral speed of the reference the policy and path tracking see when
+    it moves to a newly chosen lane, along a half cosine (:func:`lane_change_offset`; 3.3 m take 2.6 s at
+    2 m/s, arriving with no lateral speed; a jump saturates path tracking's steering at highway speed and
+    overshoots the lane, a constant rate too).
+    ``profile``: the curve speed profile (``FUSION_SAFE_PROFILE``: 0.75 mu g, 4.5 m/s^2).
     """
 
     alpha: float = 0.4
@@ -113,7 +124,9 @@ class SafetyParams:
     lane_gain_mps2: float = 0.47
     lane_b_safe_mps2: float = 2.0
     lane_hold_s: float = 3.0
-    profile: SpeedProfileParams = field(default_factory=SpeedProfileParams)
+    off_axis_policy_steer: float = 0.0
+    lane_change_rate_mps: float = 2.0
+    profile: SpeedProfileParams = field(default_factory=lambda: FUSION_SAFE_PROFILE)
 
     def __post_init__(self) -> None:
         FusionWeights(self.alpha, self.beta, self.lam)  # validates the weights
@@ -124,11 +137,12 @@ class SafetyParams:
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"SafetyParams.{f.name} must be a finite number >= 0, got {value!r}")
         for name in ("rss_a_bmin", "rss_a_bmax", "idm_a_max", "idm_b", "lat_horizon_s", "cruise_factor",
-                     "cut_in_tau_s"):
+                     "cut_in_tau_s", "lane_change_rate_mps"):
             if getattr(self, name) <= 0.0:
                 raise ValueError(f"SafetyParams.{name} must be > 0, got {getattr(self, name)!r}")
-        if self.keep_speed > 1.0:
-            raise ValueError(f"SafetyParams.keep_speed must be in [0, 1], got {self.keep_speed!r}")
+        for name in ("keep_speed", "off_axis_policy_steer"):
+            if getattr(self, name) > 1.0:
+                raise ValueError(f"SafetyParams.{name} must be in [0, 1], got {getattr(self, name)!r}")
         if self.ttc_crit_s >= self.ttc_warn_s:
             raise ValueError("SafetyParams.ttc_crit_s must be < ttc_warn_s")
         if not self.beta <= self.beta_max <= 1.0:
@@ -144,7 +158,8 @@ class PresetError(ValueError):
 
 
 def params_from_dict(data: dict[str, Any], source: str) -> SafetyParams:
-    """SafetyParams from a preset's ``[params]`` table (``[params.profile]`` for the speed profile)."""
+    """SafetyParams from a preset's ``[params]`` table (``[params.profile]`` for the speed profile); what it does
+    not state is ``fusion_safe``'s default."""
     known = {f.name for f in fields(SafetyParams)}
     flat = dict(data)
     prof = flat.pop("profile", {})
@@ -157,7 +172,7 @@ def params_from_dict(data: dict[str, Any], source: str) -> SafetyParams:
             raise PresetError(f"{source}: params.profile.{k}: unknown parameter")
     try:
         return SafetyParams(**{k: float(v) for k, v in flat.items()},
-                            profile=SpeedProfileParams(**{k: float(v) for k, v in prof.items()}))
+                            profile=replace(FUSION_SAFE_PROFILE, **{k: float(v) for k, v in prof.items()}))
     except (TypeError, ValueError) as exc:
         raise PresetError(f"{source}: params: {exc}") from None
 
@@ -258,6 +273,23 @@ def _profile_for(ctx: ControllerContext, params: SpeedProfileParams, cruise_fact
     return SpeedProfile(ctx.track, vehicle.mu, cruise_speed(ctx, cruise_factor), params), vehicle
 
 
+def lane_change_offset(e_from: float, e_to: float, t: float, peak_rate: float) -> float:
+    """The lateral reference [m] ``t`` [s] into a lane change from ``e_from`` to ``e_to`` [m]: a half cosine,
+    ``e_from + (e_to - e_from) (1 - cos(pi t / T)) / 2`` with ``T = pi |e_to - e_from| / (2 peak_rate)``, so
+    the lateral speed rises from 0 to ``peak_rate`` [m/s] and is 0 again on arrival; ``e_to`` after ``T``."""
+    duration = math.pi * abs(e_to - e_from) / (2.0 * peak_rate)
+    if t >= duration:
+        return e_to
+    return e_from + (e_to - e_from) * 0.5 * (1.0 - math.cos(math.pi * t / duration))
+
+
+def lane_steer(delta_l: float, delta_p: float, policy_share: float) -> float:
+    """The policy term's steering [-] while the lateral reference is a lane off the axis: ``policy_share``
+    of the policy's own ``delta_l``, the rest path tracking's ``delta_p`` toward that lane (the policy's range
+    finders see the road's edges, so it steers toward the axis whatever offset it is given)."""
+    return policy_share * delta_l + (1.0 - policy_share) * delta_p
+
+
 def speed_keeping_floor(fused: float, cap: float, danger: float, share: float) -> float:
     """The speed-keeping floor [-] on the acceleration command: ``fused + share (1 - danger) [cap - fused]_+``.
 
@@ -305,6 +337,9 @@ class SafeFusionController:
         self._half_lengths = 0.5 * (vehicle.length + OTHER_LENGTH_M)
         lanes = LaneChoiceParams(gain_mps2=params.lane_gain_mps2, b_safe_mps2=params.lane_b_safe_mps2,
                                  hold_s=params.lane_hold_s)
+        self.step_s = step_s
+        # the reference path tracking follows [m]: from _lc_from to lanes.e_ref along lane_change_offset
+        self._e_track = self._lc_from = self._lc_to = self._lc_t = 0.0
         self.lanes = LaneChooser(0.0, [track.lane_offset(i) for i in range(track.lanes)], self._half_widths,
                                  self._half_lengths, params.lat_margin_m, lanes, step_s)
 
@@ -312,6 +347,8 @@ class SafeFusionController:
         self.tracking.reset(seed)
         self.policy.reset(seed)
         self.lanes.reset()
+        self._e_track = self._lc_from = self._lc_to = self.lanes.e_ref
+        self._lc_t = 0.0
 
     def _idm(self, v: float, v0: float, gap: float | None, closing: float) -> float:
         p = self.params
@@ -416,12 +453,18 @@ class SafeFusionController:
                               ttc_crit=p.ttc_crit_s, gap_crit=p.idm_s0_m) if lead.n else 0.0
         alpha, beta, lam = adaptive_weights(p.alpha, p.beta, p.lam, danger, p.beta_max)
         # (4) the paper's three terms
-        # in another lane than the axis, the policy and path tracking both see the offset from that lane
-        rel = sensors if e_ref == 0.0 else replace(sensors, track_pos=(ego.e - e_ref) / (0.5 * tr.width_at(ego.s)))
+        # in another lane than the axis, the policy and path tracking both see the offset from that lane, whose
+        # reference moves there along a half cosine (and back to the axis the same way)
+        if e_ref != self._lc_to:
+            self._lc_from, self._lc_to, self._lc_t = self._e_track, e_ref, 0.0
+        self._lc_t += self.step_s
+        e_track = self._e_track = lane_change_offset(self._lc_from, self._lc_to, self._lc_t, p.lane_change_rate_mps)
+        rel = sensors if e_track == 0.0 else replace(sensors, track_pos=(ego.e - e_track) / (0.5 * tr.width_at(ego.s)))
         lc = self.policy.act(rel).components
         f = apf_paper(sensors.opponents, PAPER_APF)
         pc = self.tracking.act(rel, point).components
-        cmd = fuse(lc["delta_l"], lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"],
+        delta_l = lc["delta_l"] if e_track == 0.0 else lane_steer(lc["delta_l"], pc["delta_p"], p.off_axis_policy_steer)
+        cmd = fuse(delta_l, lc["tau_l"], f.delta_f, f.tau_f, pc["delta_p"], pc["tau_p"],
                    FusionWeights(alpha, beta, lam))
         # (5) the safety layer
         a_def = self._defensive(ego, obs)
@@ -446,7 +489,7 @@ class SafeFusionController:
             steer_override=steer - cmd.steer, accel_floor=accel_floor, brake_floor=brake_floor,
             safety_long=1.0 if accel != cmd.accel else 0.0,
             safety_lat=1.0 if steer != cmd.steer else 0.0, v_allowed_mps=v_allowed,
-            target_speed_kmh=pc["target_speed_kmh"], e_ref_m=e_ref,
+            target_speed_kmh=pc["target_speed_kmh"], e_ref_m=e_ref, e_track_m=e_track, delta_l_policy=lc["delta_l"],
             invalid_input=max(comps.get("invalid_input", 0.0), lc.get("invalid_obs", 0.0), float(f.invalid)),
             apf_vehicles=float(f.n_vehicles),
         )

@@ -277,3 +277,22 @@ def test_new_controllers_give_finite_commands_and_flag_broken_inputs(ctrl: str, 
     assert math.isfinite(cmd.steer) and math.isfinite(cmd.accel) and -1.0 <= cmd.accel <= 1.0
     if bad != "nearby":  # a broken neighbour row is dropped; a broken own reading is flagged
         assert cmd.components["invalid_input"] == 1.0
+
+
+def test_lane_change_reference_is_a_half_cosine_and_the_policy_yields_its_steering_off_the_axis() -> None:
+    from agents.safe_controllers import DEFAULT_SAFETY, lane_change_offset, lane_steer
+
+    # 0 -> -3.33 m at a peak of 2 m/s: T = pi * 3.33 / 4 = 2.615 s; halfway in time, halfway in offset
+    T = math.pi * 3.33 / 4.0
+    assert lane_change_offset(0.0, -3.33, 0.0, 2.0) == pytest.approx(0.0)
+    assert lane_change_offset(0.0, -3.33, T / 2, 2.0) == pytest.approx(-1.665)
+    assert lane_change_offset(0.0, -3.33, T, 2.0) == pytest.approx(-3.33)
+    assert lane_change_offset(0.0, -3.33, T + 5.0, 2.0) == -3.33
+    # the peak lateral speed (at T/2) is the stated 2 m/s
+    dt = 1e-4
+    rate = (lane_change_offset(0.0, -3.33, T / 2 + dt, 2.0) - lane_change_offset(0.0, -3.33, T / 2 - dt, 2.0)) / (2 * dt)
+    assert rate == pytest.approx(-2.0, rel=1e-4)
+    # off the axis the policy's steering is path tracking's by default; share 1 keeps the policy's
+    assert lane_steer(0.65, -0.41, DEFAULT_SAFETY.off_axis_policy_steer) == pytest.approx(-0.41)
+    assert lane_steer(0.65, -0.41, 1.0) == pytest.approx(0.65)
+    assert lane_steer(0.6, -0.4, 0.25) == pytest.approx(0.25 * 0.6 - 0.75 * 0.4)
