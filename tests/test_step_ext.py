@@ -8,6 +8,7 @@ real 30-vehicle SUMO episode, run once with the extension and once without it: e
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import random
 
@@ -100,9 +101,20 @@ def random_neighbours(rng: random.Random, ex: float, ey: float, n: int) -> Neigh
                       tuple(rng.choice([1.8, 1.8, 2.5]) for _ in range(n)))
 
 
+def python_sectors(ex: float, ey: float, eyaw: float, nb: Neighbours) -> np.ndarray:
+    """opponent_sectors with the compiled port switched off for the call."""
+    saved, sensors._step = sensors._step, None
+    try:
+        return sensors.opponent_sectors(ex, ey, eyaw, nb.x, nb.y)
+    finally:
+        sensors._step = saved
+
+
 def test_contacts_sectors_and_nearby_are_the_python_ones() -> None:
+    from cosim import _step
+
     rng = random.Random(1)
-    touching = 0
+    touching = handed_back = in_contact = 0
     for _ in range(4000):
         ex, ey, eyaw = rng.uniform(-100, 100), rng.uniform(-100, 100), rng.uniform(-4, 4)
         nb = random_neighbours(rng, ex, ey, rng.randint(0, 40))
@@ -115,17 +127,15 @@ def test_contacts_sectors_and_nearby_are_the_python_ones() -> None:
         for margin in (10.0, 0.5):
             fast = collisions.check_contacts(ego, evx, evy, nb, margin)
             assert fast == collisions._check_contacts_py(ego, evx, evy, nb, margin)
+            handed_back += _step.contacts(ego.x, ego.y, ego.yaw, ego.length, ego.width, evx, evy, nb.x, nb.y, nb.yaw,
+                                          nb.speed, nb.length, nb.width, margin) is None
+            in_contact += bool(fast.partners)
         fast_s = sensors.opponent_sectors(ex, ey, eyaw, nb.x, nb.y)
+        assert fast_s.tobytes() == python_sectors(ex, ey, eyaw, nb).tobytes()
         st = dynamics.VehicleState(ex, ey, eyaw, evx, evy)
         assert world._nearby(st, nb, fast.gaps) == world._nearby_py(st, nb, fast.gaps)
-        yield_sectors = sensors.opponent_sectors  # the Python loop: _step disabled for this call
-        sensors_step, sensors._step = sensors._step, None
-        try:
-            slow_s = yield_sectors(ex, ey, eyaw, nb.x, nb.y)
-        finally:
-            sensors._step = sensors_step
-        assert fast_s.tobytes() == slow_s.tobytes()
-    assert touching > 100
+    # touching bodies go to the Python reference; overlapping ones are found by the port itself
+    assert touching > 100 and handed_back > 10 and in_contact > handed_back
 
 
 def test_sector_and_contact_guards_behave_as_before(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -206,7 +216,7 @@ def test_fast_record_constructors_build_the_classes_objects(monkeypatch: pytest.
     sensors_kw = dict(angle=0.1, track_pos=0.2, track=np.zeros(19), opponents=np.zeros(36), speed_x=1.0,
                       speed_y=0.0, speed_z=0.0, rpm=1000.0, wheel_spin_vel=np.zeros(4), gear=1)
     cases = [
-        (dynamics.VehicleState, (1.0, 2.0, 0.3), {"vx": 4.0, "gear": 3}),
+        (dynamics.VehicleState, (1.0, 2.0, 0.3), {"vx": 4.0, "gear": 3}),  # defaults filled alike
         (Neighbours, tuple(getattr(nb, k) for k in nb.__slots__), {}),
         (Projection, (10.0, 0.5, 0.01, 0.002, 3), {}),
         (collisions.Contact, (("a",), 0.0, "a", 1.5, (2.0,)), {}),
@@ -219,8 +229,8 @@ def test_fast_record_constructors_build_the_classes_objects(monkeypatch: pytest.
         a, b = make(*args, **kw), cls(*args, **kw)
         assert type(a) is cls and repr(a) == repr(b)
         assert pickle.loads(pickle.dumps(a)).__repr__() == repr(b)
-        with pytest.raises(dataclasses_frozen()):
-            a.__setattr__(cls.__slots__[0], 1)
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(a, cls.__slots__[0], 1)
     s1, s2 = records.constructor(TorcsSensors)(**sensors_kw), records.constructor(TorcsSensors)(**sensors_kw)
     assert s1.extras == {} and s1.extras is not s2.extras  # default factories: a fresh one each time
     with pytest.raises(TypeError):
@@ -228,8 +238,3 @@ def test_fast_record_constructors_build_the_classes_objects(monkeypatch: pytest.
     monkeypatch.setattr(records, "_step", None)
     assert records.constructor(TorcsSensors) is TorcsSensors  # no extension: the class itself
 
-
-def dataclasses_frozen() -> type[Exception]:
-    import dataclasses
-
-    return dataclasses.FrozenInstanceError
