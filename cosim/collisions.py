@@ -295,6 +295,8 @@ class EventMonitor:
     def update(self, time_s: float, contact: Contact, sumo_partners: list[str], track_pos: float) -> tuple[bool, bool]:
         """Feed one step; returns (new collision this step, new off-road event this step)."""
         self.sumo_reports += len(sumo_partners)
+        if not contact.partners and not self._open and self._offroad is None and not abs(track_pos) > 1.0:
+            return False, False  # the usual step: nothing in contact, on the road, no event open
         new_col = False
         now = dict(zip(contact.partners, contact.rel_speeds, strict=True))
         kinds = dict(zip(contact.partners, contact.contact_types, strict=False))
