@@ -63,6 +63,7 @@ from agents.ddpg import (
     CheckpointMetadata,
     DDPGConfig,
     OrnsteinUhlenbeckNoise,
+    load_checkpoint,
     load_learner,
     save_checkpoint,
     set_num_threads,
@@ -157,6 +158,11 @@ class TrainConfig:
     """Subtract ``track_pos_weight * speedX*|trackPos|/150`` (speed while off the axis)."""
     terminal_penalty: float = 0.0
     """Subtract this once when an episode ends off the road or facing backwards."""
+    # -- fine-tuning a given actor (e.g. the DAgger policy); empty / 0 = the paper's random initialisation
+    init_actor: str = ""
+    """Checkpoint whose actor initialises the actor and its target (not with ``--resume``)."""
+    critic_warmup_updates: int = 0
+    """The first this many learner updates train the critic only (the actor and its target stay as given)."""
 
     def __post_init__(self) -> None:
         if self.steps < 0:
@@ -166,6 +172,8 @@ class TrainConfig:
         DDPGConfig.from_dict(self.ddpg)  # fails early on unknown keys
         if self.eval_laps < 0:
             raise ValueError(f"TrainConfig.eval_laps must be >= 0, got {self.eval_laps}")
+        if self.critic_warmup_updates < 0:
+            raise ValueError(f"TrainConfig.critic_warmup_updates must be >= 0, got {self.critic_warmup_updates}")
 
     def ddpg_config(self) -> DDPGConfig:
         d = {"seed": self.seed, "learning_starts": self.learning_starts, **self.ddpg}
@@ -346,7 +354,8 @@ def evaluate_set(policy: Any, cfg: TrainConfig, scenarios: list[Scenario], set_n
     """Greedy episodes on each scenario of a set: per-track rows and the set's aggregate.
 
     Aggregate: ``completion`` (share of tracks with a clean lap), ``speed_mean_mps``, ``speed_share``
-    (mean over tracks of mean speed / the track's friction-limited lap speed), ``offroad`` (share).
+    (mean over tracks of mean speed / the track's friction-limited lap speed), ``speed_share_min`` (the lowest
+    track's), ``offroad_share``.
     """
     rows = []
     for scn in scenarios:
@@ -357,7 +366,8 @@ def evaluate_set(policy: Any, cfg: TrainConfig, scenarios: list[Scenario], set_n
     df = pd.DataFrame(rows)
     agg = {"set": set_name, "n_tracks": len(rows), "completion": float(df["clean_lap"].mean()),
            "speed_mean_mps": float(df["eval_speed_mean_mps"].mean()), "speed_share": float(df["speed_share"].mean()),
-           "offroad_share": float(df["eval_offroad"].mean()), "laps_mean": float(df["eval_laps"].mean())}
+           "speed_share_min": float(df["speed_share"].min()), "offroad_share": float(df["eval_offroad"].mean()),
+           "laps_mean": float(df["eval_laps"].mean())}
     return rows, agg
 
 
@@ -456,6 +466,11 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 break
     else:
         learner = DDPG(cfg.ddpg_config(), num_threads=cfg.num_threads)
+        if cfg.init_actor:
+            init, _meta = load_checkpoint(cfg.init_actor, expected_obs_layout=observation_layout(), as_inference=False)
+            assert isinstance(init, torch.nn.Module)
+            learner.actor.load_state_dict(init.state_dict())
+            learner.actor_target.load_state_dict(init.state_dict())
     # every random stream is seeded from (seed, step at which this run segment starts)
     seg_seed = [int(cfg.seed), int(step)]
     torch.manual_seed(int(np.random.SeedSequence(seg_seed).generate_state(1)[0]))
@@ -576,7 +591,7 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 t0 = time.perf_counter()
                 while update_credit >= 1.0:
                     update_credit -= 1.0
-                    m = learner.update()
+                    m = learner.update(train_actor=learner.updates >= cfg.critic_warmup_updates)
                     win["q"].append(m["q_mean"])
                     win["cl"].append(m["critic_loss"])
                     win["al"].append(m["actor_loss"])
@@ -709,7 +724,8 @@ def _multitrack_args(args: argparse.Namespace) -> dict[str, Any]:
     return {"tracks": args.tracks, "heldout": args.heldout, "eval_train_tracks": args.eval_train_tracks,
             "family": {k: tuple(v) if isinstance(v, list) else v for k, v in family.items()},
             "eval_laps": args.eval_laps, "max_wall_s": args.max_wall_s, "side_weight": args.side_weight,
-            "track_pos_weight": args.track_pos_weight, "terminal_penalty": args.terminal_penalty}
+            "track_pos_weight": args.track_pos_weight, "terminal_penalty": args.terminal_penalty,
+            "init_actor": str(args.init_actor or ""), "critic_warmup_updates": args.critic_warmup}
 
 
 def _add_multitrack_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
@@ -726,6 +742,10 @@ def _add_multitrack_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
     g.add_argument("--side-weight", type=float, default=d.side_weight)
     g.add_argument("--track-pos-weight", type=float, default=d.track_pos_weight)
     g.add_argument("--terminal-penalty", type=float, default=d.terminal_penalty)
+    g.add_argument("--init-actor", type=Path, default=None,
+                   help="fine-tune: initialise the actor (and its target) from this checkpoint, e.g. the DAgger policy")
+    g.add_argument("--critic-warmup", type=cliargs.nonneg_int, default=d.critic_warmup_updates,
+                   help="fine-tune: the first this many updates train the critic only (default %(default)s)")
 
 
 def add_train_command(sub: argparse._SubParsersAction) -> None:
