@@ -8,6 +8,8 @@
  *   nearby         cosim.world.World._nearby       (body-frame positions / velocities of close vehicles)
  *   walk           cosim.geometry.Track._walk      (the local projection walk)
  *   neighbours     cosim.session.SumoSession._neighbours_py (the context subscription's vehicles)
+ *   observation    cosim.observation.observation_vector (a policy's observation of built-in sensors)
+ *   record         a frozen dataclass's __init__ (cosim.records)
  *
  * The results are bit-identical to the Python ones (tested on random and recorded inputs): the same
  * operations in the same order, contraction to FMA disabled, Python's own semantics ported where C's
@@ -963,6 +965,99 @@ static PyObject *record(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     return obj;
 }
 
+/* ------------------------------------------------------------------------------------------ observation */
+/* observation(out, sensors, plan) fills out (float32) with a policy's normalised observation as
+ * cosim.observation.observation_vector builds it for built-in sensors: plan is a tuple of (attribute, scale,
+ * count, none_is_nan): count 0 = one float attribute, else a float64 array attribute of count entries (None
+ * reads NaN when none_is_nan). Each entry is float32(value / scale), the same double division and rounding
+ * as numpy's. True when filled; None (out partly written) when a reading is not of that form. */
+static PyObject *observation(PyObject *self, PyObject *args) {
+    Py_buffer ob;
+    PyObject *s, *plan;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "w*OO!", &ob, &s, &PyTuple_Type, &plan)) {
+        return NULL;
+    }
+    PyObject *res = NULL;
+    float *o = (float *)ob.buf;
+    const Py_ssize_t n = ob.len / (Py_ssize_t)sizeof(float);
+    Py_ssize_t k = 0;
+    if (ob.len % (Py_ssize_t)sizeof(float)) {
+        PyErr_SetString(PyExc_ValueError, "observation: out must be float32");
+        goto done;
+    }
+    for (Py_ssize_t j = 0; j < PyTuple_GET_SIZE(plan); j++) {
+        PyObject *item = PyTuple_GET_ITEM(plan, j);
+        PyObject *name;
+        double scale;
+        Py_ssize_t count;
+        int none_nan;
+        if (!PyArg_ParseTuple(item, "Udnp", &name, &scale, &count, &none_nan)) {
+            goto done;
+        }
+        PyObject *v = PyObject_GetAttr(s, name);
+        if (v == NULL) {
+            PyErr_Clear();
+            goto fallback;
+        }
+        if (count == 0) {
+            double d = PyFloat_AsDouble(v);
+            Py_DECREF(v);
+            if (d == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                goto fallback;
+            }
+            if (k >= n) {
+                goto fallback;
+            }
+            o[k++] = (float)(d / scale);
+            continue;
+        }
+        if (k + count > n) {
+            Py_DECREF(v);
+            goto fallback;
+        }
+        if (v == Py_None) {
+            Py_DECREF(v);
+            if (!none_nan) {
+                goto fallback;
+            }
+            for (Py_ssize_t i = 0; i < count; i++) {
+                o[k++] = (float)NAN;
+            }
+            continue;
+        }
+        Py_buffer vb;
+        if (PyObject_GetBuffer(v, &vb, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) {
+            PyErr_Clear();
+            Py_DECREF(v);
+            goto fallback;
+        }
+        const int ok = vb.ndim == 1 && vb.shape != NULL && vb.shape[0] == count && vb.itemsize == 8 &&
+                       vb.format != NULL && vb.format[0] == 'd' && vb.format[1] == '\0';
+        if (ok) {
+            const double *p = (const double *)vb.buf;
+            for (Py_ssize_t i = 0; i < count; i++) {
+                o[k++] = (float)(p[i] / scale);
+            }
+        }
+        PyBuffer_Release(&vb);
+        Py_DECREF(v);
+        if (!ok) {
+            goto fallback;
+        }
+    }
+    if (k == n) {
+        res = Py_NewRef(Py_True);
+        goto done;
+    }
+fallback:
+    res = Py_NewRef(Py_None);
+done:
+    PyBuffer_Release(&ob);
+    return res;
+}
+
 static PyObject *hypot_(PyObject *self, PyObject *args) {
     double a, b;
     (void)self;
@@ -979,6 +1074,7 @@ static PyMethodDef methods[] = {
     {"nearby", nearby, METH_VARARGS, "Body-frame rows of the close vehicles (cosim.world)."},
     {"walk", walk, METH_VARARGS, "The local projection walk (cosim.geometry.Track._walk)."},
     {"neighbours", neighbours, METH_VARARGS, "Neighbours from a context subscription (cosim.session)."},
+    {"observation", observation, METH_VARARGS, "A policy's observation of built-in sensors (cosim.observation)."},
     {"record", (PyCFunction)(void (*)(void))record, METH_FASTCALL, "A frozen slots dataclass instance (cosim.records)."},
     {"hypot", hypot_, METH_VARARGS, "Python's math.hypot of two floats, as the other functions use it."},
     {NULL, NULL, 0, NULL},

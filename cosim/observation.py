@@ -20,12 +20,18 @@ from cosim.sensors import (
     OPPONENTS,
     RANGE_FINDERS,
     RPM,
+    SENSOR_RANGE_M,
     SPEED,
     TRACK_POS,
     WHEEL_SPIN,
     Sensor,
     TorcsSensors,
 )
+
+try:  # the compiled observation of the built-in sensors (cosim/_step.c); each sensor's encode otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
 
 BASE_SENSORS: tuple[Sensor, ...] = (ANGLE, RANGE_FINDERS, TRACK_POS, SPEED, WHEEL_SPIN, RPM)
 """The authors' observation without focus and opponents (29 entries): what the shipped policy reads."""
@@ -56,8 +62,56 @@ def observation_layout(sensors: Sequence[Sensor] = BASE_SENSORS) -> tuple[str, .
 
 
 def observation_vector(s: TorcsSensors, sensors: Sequence[Sensor] = BASE_SENSORS) -> np.ndarray:
-    """The normalised observation (float32) for ``observation_layout(sensors)``."""
+    """The normalised observation (float32) for ``observation_layout(sensors)``.
+
+    For the built-in sensors, one compiled call (cosim/_step.c ``observation``) fills it with the same
+    bits; anything else (a sensor of your own, a reading of another shape) goes through each ``encode``.
+    """
+    plan = _compiled_plan(sensors) if _step is not None else None
+    if plan is not None:
+        out = np.empty(plan[1], dtype=np.float32)
+        if _step.observation(out, s, plan[0]) is not None:
+            return out
     return np.concatenate([sensor.encode(s) for sensor in sensors]).astype(np.float32)
+
+
+_PLANS: dict[int, tuple[Sequence[Sensor], tuple[tuple[tuple[str, float, int, bool], ...], int] | None]] = {}
+
+
+def _compiled_plan(sensors: Sequence[Sensor]) -> tuple[tuple[tuple[str, float, int, bool], ...], int] | None:
+    """(items, entries) of the compiled observation for ``sensors`` (cached per sequence), None when a
+    sensor is not a built-in one or the extension is not built. Items: (field, scale, entries, None reads NaN)."""
+    cacheable = isinstance(sensors, tuple)  # a list may change between calls
+    got = _PLANS.get(id(sensors)) if cacheable else None
+    if got is not None and got[0] is sensors:
+        return got[1]
+    plan: tuple[tuple[tuple[str, float, int, bool], ...], int] | None = None
+    if _step is not None:
+        items: list[tuple[str, float, int, bool]] = []
+        for x in sensors:
+            if x is ANGLE:
+                items.append(("angle", ANGLE.scale, 0, False))
+            elif x is TRACK_POS:
+                items.append(("track_pos", TRACK_POS.scale, 0, False))
+            elif x is SPEED:
+                items += [(f, SPEED.scale, 0, False) for f in ("speed_x", "speed_y", "speed_z")]
+            elif x is RPM:
+                items.append(("rpm", RPM.scale, 0, False))
+            elif x is WHEEL_SPIN:
+                items.append(("wheel_spin_vel", WHEEL_SPIN.scale, len(WHEEL_SPIN.layout), False))
+            elif x is OPPONENTS:
+                items.append(("opponents", OPPONENTS.scale, len(OPPONENTS.layout), False))
+            elif x is RANGE_FINDERS or x is FOCUS:
+                items.append((x.name, SENSOR_RANGE_M, len(x.layout), True))
+            else:
+                break
+        else:
+            plan = (tuple(items), sum(max(c, 1) for _, _, c, _ in items))
+    if cacheable:
+        if len(_PLANS) >= 64:
+            _PLANS.clear()
+        _PLANS[id(sensors)] = (sensors, plan)
+    return plan
 
 
 def sensors_for_layout(layout: Sequence[str], extra: Sequence[Sensor] = ()) -> tuple[Sensor, ...]:

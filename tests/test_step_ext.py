@@ -238,3 +238,33 @@ def test_fast_record_constructors_build_the_classes_objects(monkeypatch: pytest.
     monkeypatch.setattr(records, "_step", None)
     assert records.constructor(TorcsSensors) is TorcsSensors  # no extension: the class itself
 
+
+
+def test_the_observation_of_built_in_sensors_is_the_encoded_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    from cosim import observation as ob
+    from cosim.sensors import FOCUS, OPPONENTS, TorcsSensors
+
+    rng = np.random.default_rng(2)
+    layouts = [ob.BASE_SENSORS, ob.gym_torcs_sensors(focus=True, opponents=True), (OPPONENTS, FOCUS),
+               list(ob.BASE_SENSORS)]
+
+    def random_sensors(k: int) -> TorcsSensors:
+        def arr(n: int) -> np.ndarray:
+            a = rng.normal(0, 300, n)
+            a[rng.random(n) < 0.1] = rng.choice([np.nan, np.inf, -np.inf, -0.0])
+            return a
+        focus = None if k % 3 == 0 else arr(5)
+        return TorcsSensors(
+            angle=float(rng.normal()) if k % 5 else np.float64(rng.normal()), track_pos=float(rng.normal()),
+            track=arr(19) if k % 7 else arr(19).astype(np.float32), opponents=arr(36), speed_x=float(rng.normal(0, 90)),
+            speed_y=float(rng.normal()), speed_z=0.0, rpm=float(rng.uniform(1000, 7000)) if k % 4 else 3000,
+            wheel_spin_vel=arr(4) if k % 11 else arr(3), gear=1, focus=focus)
+
+    cases = [random_sensors(k) for k in range(600)]
+    fast = [[ob.observation_vector(c, layout) for layout in layouts] for c in cases]
+    monkeypatch.setattr(ob, "_step", None)
+    monkeypatch.setattr(ob, "_PLANS", {})
+    for c, got in zip(cases, fast, strict=True):
+        for layout, f in zip(layouts, got, strict=True):
+            slow = ob.observation_vector(c, layout)
+            assert f.dtype == slow.dtype == np.float32 and f.shape == slow.shape and f.tobytes() == slow.tobytes()
