@@ -48,6 +48,11 @@ import numpy as np
 from agents.base import NOTHING_EXTRA, Command
 from cosim.sensors import N_SECTORS, SECTOR_DEG, SENSOR_RANGE_M, TorcsSensors
 
+try:  # the compiled sector sums (cosim/_step.c, built by pip install); the Python loop otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
+
 # Sector angles of the authors' sum, phi_i = (i+1)*10 deg, i = 0..35 [rad]; tables computed once.
 SECTOR_PHI_RAD: np.ndarray = np.deg2rad((np.arange(N_SECTORS) + 1.0) * SECTOR_DEG)
 SIN_PHI: np.ndarray = np.sin(SECTOR_PHI_RAD)
@@ -119,6 +124,13 @@ def apf_paper(opponents: np.ndarray, params: APFParams = PAPER_APF) -> APFResult
     if d.size != N_SECTORS:
         raise ValueError(f"opponents must have {N_SECTORS} sectors, got shape {np.shape(opponents)}")
     rng, floor, neg_eta = params.sensor_range_m, params.min_distance_m, -params.eta
+    if _step is not None:  # the same loop compiled (cosim/_step.c, same bits); None: left to Python
+        got = _step.apf_sums(np.ascontiguousarray(d).ravel(), SIN_PHI, COS_PHI, rng, floor, neg_eta)
+        if got is not None:
+            s_sum, c_sum, n, n_invalid = got
+            if n == 0:
+                return APFResult(0.0, 0.0, 0, n_invalid)
+            return APFResult(-params.k_fx * s_sum, params.k_fy * c_sum, n, n_invalid)
     n_invalid = n = 0
     s_sum = c_sum = 0.0
     for x, sin_phi, cos_phi in zip(d.ravel().tolist(), _SIN_PHI, _COS_PHI, strict=True):

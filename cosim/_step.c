@@ -9,6 +9,7 @@
  *   walk           cosim.geometry.Track._walk      (the local projection walk)
  *   neighbours     cosim.session.SumoSession._neighbours_py (the context subscription's vehicles)
  *   observation    cosim.observation.observation_vector (a policy's observation of built-in sensors)
+ *   apf_sums       agents.apf.apf_paper's loop (the paper's sector sums)
  *   record         a frozen dataclass's __init__ (cosim.records)
  *
  * The results are bit-identical to the Python ones (tested on random and recorded inputs): the same
@@ -1058,6 +1059,59 @@ done:
     return res;
 }
 
+/* ------------------------------------------------------------------------------------------ apf sums */
+/* apf_sums(d, sin_phi, cos_phi, range, floor, neg_eta) -> (s_sum, c_sum, n, n_invalid) or None: the loop of
+ * agents.apf.apf_paper over the sector readings d (float64), sin/cos of each sector's angle (float64, same
+ * length): for a reading in [0, range) inv = max(d, floor) ** neg_eta is added in order; NaN, +inf and
+ * negative readings count invalid. None when floor or neg_eta is not finite, floor <= 0, or a power is not
+ * finite (Python's float power then decides, raising as before). */
+static PyObject *apf_sums(PyObject *self, PyObject *args) {
+    Py_buffer db, sb, cb;
+    double rng, floor_, neg_eta;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "y*y*y*ddd", &db, &sb, &cb, &rng, &floor_, &neg_eta)) {
+        return NULL;
+    }
+    PyObject *res = NULL;
+    const Py_ssize_t n = db.len / (Py_ssize_t)sizeof(double);
+    if (db.len % (Py_ssize_t)sizeof(double) || sb.len != db.len || cb.len != db.len) {
+        PyErr_SetString(PyExc_ValueError, "apf_sums: readings, sin and cos must be float64 of one length");
+        goto done;
+    }
+    if (!(isfinite(floor_) && floor_ > 0.0 && isfinite(neg_eta))) {
+        res = Py_NewRef(Py_None);
+        goto done;
+    }
+    const double *d = (const double *)db.buf, *sp = (const double *)sb.buf, *cp = (const double *)cb.buf;
+    double s_sum = 0.0, c_sum = 0.0;
+    long cnt = 0, n_invalid = 0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        const double x = d[i];
+        if (x < rng) {
+            if (x >= 0.0) {
+                const double inv = pow(x > floor_ ? x : floor_, neg_eta);
+                if (!isfinite(inv)) {
+                    res = Py_NewRef(Py_None);
+                    goto done;
+                }
+                s_sum += sp[i] * inv;
+                c_sum += cp[i] * inv;
+                cnt++;
+            } else {
+                n_invalid++;
+            }
+        } else if (x != x || x == INFINITY) {
+            n_invalid++;
+        }
+    }
+    res = Py_BuildValue("(ddll)", s_sum, c_sum, cnt, n_invalid);
+done:
+    PyBuffer_Release(&db);
+    PyBuffer_Release(&sb);
+    PyBuffer_Release(&cb);
+    return res;
+}
+
 static PyObject *hypot_(PyObject *self, PyObject *args) {
     double a, b;
     (void)self;
@@ -1074,6 +1128,7 @@ static PyMethodDef methods[] = {
     {"nearby", nearby, METH_VARARGS, "Body-frame rows of the close vehicles (cosim.world)."},
     {"walk", walk, METH_VARARGS, "The local projection walk (cosim.geometry.Track._walk)."},
     {"neighbours", neighbours, METH_VARARGS, "Neighbours from a context subscription (cosim.session)."},
+    {"apf_sums", apf_sums, METH_VARARGS, "The sector sums of agents.apf.apf_paper."},
     {"observation", observation, METH_VARARGS, "A policy's observation of built-in sensors (cosim.observation)."},
     {"record", (PyCFunction)(void (*)(void))record, METH_FASTCALL, "A frozen slots dataclass instance (cosim.records)."},
     {"hypot", hypot_, METH_VARARGS, "Python's math.hypot of two floats, as the other functions use it."},

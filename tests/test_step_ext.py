@@ -268,3 +268,21 @@ def test_the_observation_of_built_in_sensors_is_the_encoded_one(monkeypatch: pyt
         for layout, f in zip(layouts, got, strict=True):
             slow = ob.observation_vector(c, layout)
             assert f.dtype == slow.dtype == np.float32 and f.shape == slow.shape and f.tobytes() == slow.tobytes()
+
+
+def test_the_paper_apf_sums_are_the_python_ones(monkeypatch: pytest.MonkeyPatch) -> None:
+    from agents import apf
+
+    rng = np.random.default_rng(3)
+    params = [apf.PAPER_APF, apf.APFParams(eta=2.0, min_distance_m=0.1, k_fx=3.0)]
+    cases = []
+    for _ in range(3000):
+        d = np.full(36, 200.0)
+        k = rng.integers(0, 12)
+        d[rng.choice(36, k, replace=False)] = rng.choice([rng.uniform(0, 200), rng.uniform(0, 2), 0.0, -1.0, np.nan,
+                                                          np.inf, 250.0], k)
+        cases.append(d)
+    fast = [apf.apf_paper(d, p) for d in cases for p in params]
+    monkeypatch.setattr(apf, "_step", None)
+    assert fast == [apf.apf_paper(d, p) for d in cases for p in params]
+    assert any(r.n_vehicles for r in fast) and any(r.n_invalid for r in fast)
