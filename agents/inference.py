@@ -30,6 +30,11 @@ from agents.base import DEFAULT_REQUIREMENTS, Command, Requirements
 from cosim import __version__ as CODE_VERSION
 from cosim.sensors import TorcsSensors
 
+try:  # the compiled finiteness check (cosim/_step.c, built by pip install); numpy's otherwise
+    import cosim._step as _step
+except ImportError:  # pragma: no cover - a source checkout without the build
+    _step = None  # type: ignore[assignment]
+
 SIDECAR_FORMAT = 1
 SIDECAR_SUFFIX = ".npz"
 MAX_SIDECAR_BYTES = 1 << 28  # largest sidecar read [bytes] (a 4096-4096 actor is ~70 MB)
@@ -278,7 +283,8 @@ class DDPGController:
 
     def act(self, sensors: TorcsSensors) -> Command:
         obs = np.asarray(self.obs_fn(sensors), dtype=np.float32)
-        invalid = not bool(np.isfinite(obs).all())
+        finite = _step.all_finite(obs) if _step is not None else None  # compiled: same answer, no temporaries
+        invalid = not (finite if finite is not None else bool(np.isfinite(obs).all()))
         if invalid:
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)
         a = self.policy(obs)

@@ -216,9 +216,10 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
 
 def _step_users() -> list[Any]:
     """The modules that call the compiled step arithmetic (cosim/_step.c); empty when it is not built."""
-    from cosim import collisions, dynamics, geometry, sensors, session, world
+    from agents import apf, inference
+    from cosim import collisions, dynamics, geometry, observation, sensors, session, world
 
-    mods = [dynamics, collisions, sensors, world, geometry, session]
+    mods = [dynamics, collisions, sensors, world, geometry, session, observation, apf, inference]
     return mods if all(getattr(m, "_step", None) is not None for m in mods) else []
 
 

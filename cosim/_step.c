@@ -1112,6 +1112,36 @@ done:
     return res;
 }
 
+/* all_finite(array) -> bool, or None for a dtype other than float32 / float64: numpy.isfinite(a).all() */
+static PyObject *all_finite(PyObject *self, PyObject *arg) {
+    Py_buffer b;
+    (void)self;
+    if (PyObject_GetBuffer(arg, &b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) {
+        PyErr_Clear();
+        Py_RETURN_NONE;
+    }
+    int ok = 1, known = 1;
+    const Py_ssize_t n = b.itemsize > 0 ? b.len / b.itemsize : 0;
+    if (b.format != NULL && b.format[0] == 'f' && b.format[1] == '\0' && b.itemsize == 4) {
+        const float *p = (const float *)b.buf;
+        for (Py_ssize_t i = 0; i < n && ok; i++) {
+            ok = isfinite(p[i]);
+        }
+    } else if (b.format != NULL && b.format[0] == 'd' && b.format[1] == '\0' && b.itemsize == 8) {
+        const double *p = (const double *)b.buf;
+        for (Py_ssize_t i = 0; i < n && ok; i++) {
+            ok = isfinite(p[i]);
+        }
+    } else {
+        known = 0;
+    }
+    PyBuffer_Release(&b);
+    if (!known) {
+        Py_RETURN_NONE;
+    }
+    return PyBool_FromLong(ok);
+}
+
 static PyObject *hypot_(PyObject *self, PyObject *args) {
     double a, b;
     (void)self;
@@ -1128,6 +1158,7 @@ static PyMethodDef methods[] = {
     {"nearby", nearby, METH_VARARGS, "Body-frame rows of the close vehicles (cosim.world)."},
     {"walk", walk, METH_VARARGS, "The local projection walk (cosim.geometry.Track._walk)."},
     {"neighbours", neighbours, METH_VARARGS, "Neighbours from a context subscription (cosim.session)."},
+    {"all_finite", all_finite, METH_O, "numpy.isfinite(a).all() of a float32 / float64 array (None otherwise)."},
     {"apf_sums", apf_sums, METH_VARARGS, "The sector sums of agents.apf.apf_paper."},
     {"observation", observation, METH_VARARGS, "A policy's observation of built-in sensors (cosim.observation)."},
     {"record", (PyCFunction)(void (*)(void))record, METH_FASTCALL, "A frozen slots dataclass instance (cosim.records)."},

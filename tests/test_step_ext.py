@@ -286,3 +286,17 @@ def test_the_paper_apf_sums_are_the_python_ones(monkeypatch: pytest.MonkeyPatch)
     monkeypatch.setattr(apf, "_step", None)
     assert fast == [apf.apf_paper(d, p) for d in cases for p in params]
     assert any(r.n_vehicles for r in fast) and any(r.n_invalid for r in fast)
+
+
+def test_all_finite_is_numpys() -> None:
+    from cosim import _step
+
+    rng = np.random.default_rng(4)
+    for dtype in (np.float32, np.float64):
+        for n in (0, 1, 29, 100):
+            a = rng.normal(0, 1e3, n).astype(dtype)
+            if n and rng.random() < 0.7:
+                a[rng.integers(n)] = rng.choice([np.nan, np.inf, -np.inf])
+            assert _step.all_finite(a) == bool(np.isfinite(a).all())
+    assert _step.all_finite(np.zeros(3, dtype=np.int64)) is None  # other dtypes: numpy decides
+    assert _step.all_finite(np.zeros((3, 2))[:, 0]) is None  # not contiguous
