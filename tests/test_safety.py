@@ -9,14 +9,25 @@ import numpy as np
 import pytest
 
 from agents.idm_stanley import pure_pursuit_steer, stanley_steer
-from agents.safe_controllers import DEFAULT_SAFETY, PresetError, load_preset, params_to_toml
+from agents.safe_controllers import (
+    DEFAULT_SAFETY,
+    PresetError,
+    load_preset,
+    params_to_toml,
+    speed_keeping_floor,
+)
 from agents.safety import (
+    EgoState,
+    Obstacle,
     accel_command,
     adaptive_weights,
     cbf_accel_bound,
+    cut_in_closing_limit,
     danger_level,
+    friction_circle_decel,
     idm_acceleration,
     idm_desired_gap,
+    in_path,
     rss_safe_distance,
     steer_for_offset,
     time_to_collision,
@@ -32,6 +43,45 @@ def test_rss_safe_distance_by_hand() -> None:
     assert rss_safe_distance(20.0, 15.0, 0.5, 2.0, 4.0, 8.0) == pytest.approx(51.3125)
     # a fast lead far outbrakes a standing ego: the bracket is negative, d_min = 0
     assert rss_safe_distance(0.0, 30.0, 0.5, 2.0, 4.0, 8.0) == 0.0
+
+
+def test_cut_in_closing_limit_by_hand() -> None:
+    # gap 10 m, braking 7 m/s^2 after 0.3 s: dv = 7 (sqrt(0.09 + 20/7) - 0.3) = 9.917071 m/s, and indeed
+    # 9.917071 * 0.3 + 9.917071^2 / 14 = 2.975121 + 7.024879 = 10 m
+    assert cut_in_closing_limit(10.0, 7.0, 0.3) == pytest.approx(9.917071, abs=1e-6)
+    dv = cut_in_closing_limit(10.0, 7.0, 0.3)
+    assert dv * 0.3 + dv * dv / 14.0 == pytest.approx(10.0)
+    assert cut_in_closing_limit(0.0, 7.0, 0.3) == 0.0
+    assert cut_in_closing_limit(-1.0, 7.0, 0.3) == 0.0
+
+
+def test_in_path_stops_the_ego_at_its_lane_reference() -> None:
+    # the ego at e = +1 m moving right at 2.7 m/s (a lane change to the axis); a car at e = -3.3 m ahead.
+    # Extrapolated for 1 s the ego would be at -1.7 m, 1.6 m from the car (< 1.8 + 0.4): in the path; but it
+    # stops at its reference e_ref = 0, 3.3 m from the car: not in the path
+    ego = EgoState(s=0.0, e=1.0, psi=0.0, v_s=23.0, v_e=-2.7, speed=23.2, kappa=0.0)
+    car = Obstacle(ds=10.0, e=-3.3, gap=5.5, v_s=15.0, v_e=0.0)
+    assert in_path(car, ego, 1.8, 0.4, 1.0)
+    assert not in_path(car, ego, 1.8, 0.4, 1.0, e_ref=0.0)
+    assert in_path(car, ego, 1.8, 0.4, 1.0, e_ref=-3.3)  # changing into its lane: in the path
+
+
+def test_friction_circle_decel_by_hand() -> None:
+    # a curve needing 6 m/s^2 at mu 1, with the 25 % reserve: sqrt(9.81^2 - 7.5^2) = sqrt(96.2361 - 56.25)
+    # = 6.323456 m/s^2 left to brake; without a reserve sqrt(96.2361 - 36) = 7.761192
+    assert friction_circle_decel(6.0, 1.0) == pytest.approx(6.323456, abs=1e-6)
+    assert friction_circle_decel(6.0, 1.0, reserve=1.0) == pytest.approx(7.761192, abs=1e-6)
+    assert friction_circle_decel(0.0, 0.5) == pytest.approx(4.905)  # straight: all of mu g
+    assert friction_circle_decel(12.0, 1.0) == pytest.approx(0.2 * 9.81)  # beyond the limit: the floor
+
+
+def test_speed_keeping_floor_by_hand() -> None:
+    # fused 0.1, envelope 0.6, danger 0.25, share 1: 0.1 + 1 * 0.75 * 0.5 = 0.475
+    assert speed_keeping_floor(0.1, 0.6, 0.25, 1.0) == pytest.approx(0.475)
+    assert speed_keeping_floor(0.1, 0.6, 0.0, 1.0) == pytest.approx(0.6)  # no danger: the envelope's pace
+    assert speed_keeping_floor(0.1, 0.6, 1.0, 1.0) == pytest.approx(0.1)  # full danger: the paper's fusion
+    assert speed_keeping_floor(0.1, 0.6, 0.0, 0.0) == pytest.approx(0.1)  # share 0: bounds only
+    assert speed_keeping_floor(0.5, -0.2, 0.0, 1.0) == pytest.approx(0.5)  # never below the fused command
 
 
 def test_idm_by_hand() -> None:
@@ -168,6 +218,15 @@ def test_accel_limit_brakes_for_the_corner_ahead() -> None:
     assert a <= (v_corner ** 2 - 25.0 ** 2) / (2 * 51.0) + 1e-6
     a_free, _ = prof.accel_limit(20.0, 0.0, 20.0)
     assert a_free > 0.0
+    # fusion_safe's bound brakes the same when a corner requires it ...
+    near = prof.at(150.0, 0.0, 25.0)
+    assert near.a_brake_only <= (v_corner ** 2 - 25.0 ** 2) / (2 * 51.0) + 1e-6
+    # ... but far from it only pulls toward v_allowed: k_speed (v_allowed - v), here 1.5 * (30 - 10) = 30,
+    # where a_limit also caps the acceleration toward the far corner as if accelerating all the way to it
+    far = SpeedProfile(_square_track(300.0), params=SpeedProfileParams(a_brake_mps2=3.0)).at(100.0, 0.0, 10.0)
+    assert far.v_allowed == pytest.approx(30.0)
+    assert far.a_brake_only == pytest.approx(1.5 * (30.0 - 10.0))
+    assert far.a_limit < far.a_brake_only
 
 
 # ------------------------------------------------------------------------------------------ presets
