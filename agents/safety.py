@@ -20,6 +20,13 @@ times half the road width); steering commands +1 = full left.
   filter ``min (a - a_ref)^2 s.t. a <= bound`` is a one-dimensional QP whose solution is the clip
   ``min(a_ref, bound)``: no solver is needed, and the lateral bounds below are box constraints on steering,
   so the two-input QP separates the same way.
+* **Defensive passing** (the stopping-distance rule turned into a speed bound): a slower vehicle ``gap``
+  ahead in the next lane could cut in at any moment; the closing speed on it is kept below the one from
+  which braking at ``decel`` after ``rho`` still avoids it, ``dv rho + dv^2/(2 decel) <= gap``
+  (:func:`cut_in_closing_limit`).
+* **Friction circle** (Kamm): in a curve needing the lateral acceleration ``a_lat = v^2 kappa`` the brakes
+  may use only ``sqrt((mu g)^2 - (1.25 a_lat)^2)`` (:func:`friction_circle_decel`, a 25 % lateral reserve); every braking command is held
+  to it, so braking in a curve never takes the steering away.
 * **Time-to-collision** ``TTC = gap / closing speed`` (closing > 0), the usual surrogate safety measure.
 * **Lane check**: the ego's lateral offset predicted ``horizon_s`` ahead for a steering command (kinematic
   bicycle, small angles), ``e(T) = e + v*T*sin(psi) + v*T^2/2 * (v*tan(delta)/L - v*kappa)``, must stay on
@@ -65,6 +72,24 @@ def idm_acceleration(v: float, v0: float, s: float | None, dv: float, *, a_max: 
         return a_max * free
     s_star = idm_desired_gap(max(v, 0.0), dv, s0, T, a_max, b)
     return a_max * (free - (s_star / max(s, 0.1)) ** 2)
+
+
+def cut_in_closing_limit(gap: float, decel: float, rho: float) -> float:
+    """The largest closing speed [m/s] on a vehicle ``gap`` [m] ahead in the next lane from which, should it
+    cut in now, braking at ``decel`` [m/s^2] after ``rho`` [s] still stops short of it (it at constant speed):
+    the root of ``dv rho + dv^2 / (2 decel) = gap``, ``dv = decel (sqrt(rho^2 + 2 gap / decel) - rho)``."""
+    g = max(gap, 0.0)
+    return decel * (math.sqrt(rho * rho + 2.0 * g / decel) - rho)
+
+
+def friction_circle_decel(a_lat: float, mu: float, reserve: float = 1.25, floor_share: float = 0.2) -> float:
+    """The deceleration [m/s^2] the tyres can give beside the lateral acceleration ``a_lat`` [m/s^2] a curve
+    needs (Kamm's friction circle, as :mod:`cosim.dynamics` grants it), keeping ``reserve`` times that
+    lateral need for steering (load transfer, corrections): ``sqrt((mu g)^2 - (reserve a_lat)^2)``, at least
+    ``floor_share * mu g``. Braking harder takes the lateral force the curve needs: the car slides out."""
+    cap = mu * GRAVITY
+    need = reserve * a_lat
+    return max(math.sqrt(max(cap * cap - need * need, 0.0)), floor_share * cap)
 
 
 def time_to_collision(gap: float, closing: float) -> float:
@@ -230,13 +255,17 @@ def obstacles(sensors: TorcsSensors, track: Track, ego: EgoState) -> list[Obstac
     return out
 
 
-def in_path(ob: Obstacle, ego: EgoState, half_widths: float, lat_margin: float, horizon_s: float) -> bool:
+def in_path(ob: Obstacle, ego: EgoState, half_widths: float, lat_margin: float, horizon_s: float,
+            e_ref: float | None = None) -> bool:
     """Whether the vehicle overlaps the ego's lateral band now or within ``horizon_s`` [s] (both move
-    sideways at their present rates, the ego's rate counted only toward the vehicle)."""
+    sideways at their present rates, the ego's rate counted only toward the vehicle, and, when the ego is
+    moving toward its lateral reference ``e_ref`` [m] (a lane change), only as far as that reference)."""
     reach = half_widths + lat_margin
     for t in (0.0, 0.5 * horizon_s, horizon_s):
         e_o = ob.e + ob.v_e * t
         toward = ego.v_e * t if (ego.v_e > 0.0) == (e_o > ego.e) else 0.0
+        if e_ref is not None and (e_ref - ego.e) * toward > 0.0:  # heading for the reference: it stops there
+            toward = math.copysign(min(abs(toward), abs(e_ref - ego.e)), toward)
         if abs(e_o - (ego.e + toward)) < reach:
             return True
     return False
