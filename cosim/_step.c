@@ -8,6 +8,9 @@
  *   nearby         cosim.world.World._nearby       (body-frame positions / velocities of close vehicles)
  *   walk           cosim.geometry.Track._walk      (the local projection walk)
  *   neighbours     cosim.session.SumoSession._neighbours_py (the context subscription's vehicles)
+ *   observation    cosim.observation.observation_vector (a policy's observation of built-in sensors)
+ *   apf_sums       agents.apf.apf_paper's loop (the paper's sector sums)
+ *   record         a frozen dataclass's __init__ (cosim.records)
  *
  * The results are bit-identical to the Python ones (tested on random and recorded inputs): the same
  * operations in the same order, contraction to FMA disabled, Python's own semantics ported where C's
@@ -963,6 +966,182 @@ static PyObject *record(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     return obj;
 }
 
+/* ------------------------------------------------------------------------------------------ observation */
+/* observation(out, sensors, plan) fills out (float32) with a policy's normalised observation as
+ * cosim.observation.observation_vector builds it for built-in sensors: plan is a tuple of (attribute, scale,
+ * count, none_is_nan): count 0 = one float attribute, else a float64 array attribute of count entries (None
+ * reads NaN when none_is_nan). Each entry is float32(value / scale), the same double division and rounding
+ * as numpy's. True when filled; None (out partly written) when a reading is not of that form. */
+static PyObject *observation(PyObject *self, PyObject *args) {
+    Py_buffer ob;
+    PyObject *s, *plan;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "w*OO!", &ob, &s, &PyTuple_Type, &plan)) {
+        return NULL;
+    }
+    PyObject *res = NULL;
+    float *o = (float *)ob.buf;
+    const Py_ssize_t n = ob.len / (Py_ssize_t)sizeof(float);
+    Py_ssize_t k = 0;
+    if (ob.len % (Py_ssize_t)sizeof(float)) {
+        PyErr_SetString(PyExc_ValueError, "observation: out must be float32");
+        goto done;
+    }
+    for (Py_ssize_t j = 0; j < PyTuple_GET_SIZE(plan); j++) {
+        PyObject *item = PyTuple_GET_ITEM(plan, j);
+        PyObject *name;
+        double scale;
+        Py_ssize_t count;
+        int none_nan;
+        if (!PyArg_ParseTuple(item, "Udnp", &name, &scale, &count, &none_nan)) {
+            goto done;
+        }
+        PyObject *v = PyObject_GetAttr(s, name);
+        if (v == NULL) {
+            PyErr_Clear();
+            goto fallback;
+        }
+        if (count == 0) {
+            double d = PyFloat_AsDouble(v);
+            Py_DECREF(v);
+            if (d == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                goto fallback;
+            }
+            if (k >= n) {
+                goto fallback;
+            }
+            o[k++] = (float)(d / scale);
+            continue;
+        }
+        if (k + count > n) {
+            Py_DECREF(v);
+            goto fallback;
+        }
+        if (v == Py_None) {
+            Py_DECREF(v);
+            if (!none_nan) {
+                goto fallback;
+            }
+            for (Py_ssize_t i = 0; i < count; i++) {
+                o[k++] = (float)NAN;
+            }
+            continue;
+        }
+        Py_buffer vb;
+        if (PyObject_GetBuffer(v, &vb, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) {
+            PyErr_Clear();
+            Py_DECREF(v);
+            goto fallback;
+        }
+        const int ok = vb.ndim == 1 && vb.shape != NULL && vb.shape[0] == count && vb.itemsize == 8 &&
+                       vb.format != NULL && vb.format[0] == 'd' && vb.format[1] == '\0';
+        if (ok) {
+            const double *p = (const double *)vb.buf;
+            for (Py_ssize_t i = 0; i < count; i++) {
+                o[k++] = (float)(p[i] / scale);
+            }
+        }
+        PyBuffer_Release(&vb);
+        Py_DECREF(v);
+        if (!ok) {
+            goto fallback;
+        }
+    }
+    if (k == n) {
+        res = Py_NewRef(Py_True);
+        goto done;
+    }
+fallback:
+    res = Py_NewRef(Py_None);
+done:
+    PyBuffer_Release(&ob);
+    return res;
+}
+
+/* ------------------------------------------------------------------------------------------ apf sums */
+/* apf_sums(d, sin_phi, cos_phi, range, floor, neg_eta) -> (s_sum, c_sum, n, n_invalid) or None: the loop of
+ * agents.apf.apf_paper over the sector readings d (float64), sin/cos of each sector's angle (float64, same
+ * length): for a reading in [0, range) inv = max(d, floor) ** neg_eta is added in order; NaN, +inf and
+ * negative readings count invalid. None when floor or neg_eta is not finite, floor <= 0, or a power is not
+ * finite (Python's float power then decides, raising as before). */
+static PyObject *apf_sums(PyObject *self, PyObject *args) {
+    Py_buffer db, sb, cb;
+    double rng, floor_, neg_eta;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "y*y*y*ddd", &db, &sb, &cb, &rng, &floor_, &neg_eta)) {
+        return NULL;
+    }
+    PyObject *res = NULL;
+    const Py_ssize_t n = db.len / (Py_ssize_t)sizeof(double);
+    if (db.len % (Py_ssize_t)sizeof(double) || sb.len != db.len || cb.len != db.len) {
+        PyErr_SetString(PyExc_ValueError, "apf_sums: readings, sin and cos must be float64 of one length");
+        goto done;
+    }
+    if (!(isfinite(floor_) && floor_ > 0.0 && isfinite(neg_eta))) {
+        res = Py_NewRef(Py_None);
+        goto done;
+    }
+    const double *d = (const double *)db.buf, *sp = (const double *)sb.buf, *cp = (const double *)cb.buf;
+    double s_sum = 0.0, c_sum = 0.0;
+    long cnt = 0, n_invalid = 0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        const double x = d[i];
+        if (x < rng) {
+            if (x >= 0.0) {
+                const double inv = pow(x > floor_ ? x : floor_, neg_eta);
+                if (!isfinite(inv)) {
+                    res = Py_NewRef(Py_None);
+                    goto done;
+                }
+                s_sum += sp[i] * inv;
+                c_sum += cp[i] * inv;
+                cnt++;
+            } else {
+                n_invalid++;
+            }
+        } else if (x != x || x == INFINITY) {
+            n_invalid++;
+        }
+    }
+    res = Py_BuildValue("(ddll)", s_sum, c_sum, cnt, n_invalid);
+done:
+    PyBuffer_Release(&db);
+    PyBuffer_Release(&sb);
+    PyBuffer_Release(&cb);
+    return res;
+}
+
+/* all_finite(array) -> bool, or None for a dtype other than float32 / float64: numpy.isfinite(a).all() */
+static PyObject *all_finite(PyObject *self, PyObject *arg) {
+    Py_buffer b;
+    (void)self;
+    if (PyObject_GetBuffer(arg, &b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) {
+        PyErr_Clear();
+        Py_RETURN_NONE;
+    }
+    int ok = 1, known = 1;
+    const Py_ssize_t n = b.itemsize > 0 ? b.len / b.itemsize : 0;
+    if (b.format != NULL && b.format[0] == 'f' && b.format[1] == '\0' && b.itemsize == 4) {
+        const float *p = (const float *)b.buf;
+        for (Py_ssize_t i = 0; i < n && ok; i++) {
+            ok = isfinite(p[i]);
+        }
+    } else if (b.format != NULL && b.format[0] == 'd' && b.format[1] == '\0' && b.itemsize == 8) {
+        const double *p = (const double *)b.buf;
+        for (Py_ssize_t i = 0; i < n && ok; i++) {
+            ok = isfinite(p[i]);
+        }
+    } else {
+        known = 0;
+    }
+    PyBuffer_Release(&b);
+    if (!known) {
+        Py_RETURN_NONE;
+    }
+    return PyBool_FromLong(ok);
+}
+
 static PyObject *hypot_(PyObject *self, PyObject *args) {
     double a, b;
     (void)self;
@@ -979,6 +1158,9 @@ static PyMethodDef methods[] = {
     {"nearby", nearby, METH_VARARGS, "Body-frame rows of the close vehicles (cosim.world)."},
     {"walk", walk, METH_VARARGS, "The local projection walk (cosim.geometry.Track._walk)."},
     {"neighbours", neighbours, METH_VARARGS, "Neighbours from a context subscription (cosim.session)."},
+    {"all_finite", all_finite, METH_O, "numpy.isfinite(a).all() of a float32 / float64 array (None otherwise)."},
+    {"apf_sums", apf_sums, METH_VARARGS, "The sector sums of agents.apf.apf_paper."},
+    {"observation", observation, METH_VARARGS, "A policy's observation of built-in sensors (cosim.observation)."},
     {"record", (PyCFunction)(void (*)(void))record, METH_FASTCALL, "A frozen slots dataclass instance (cosim.records)."},
     {"hypot", hypot_, METH_VARARGS, "Python's math.hypot of two floats, as the other functions use it."},
     {NULL, NULL, 0, NULL},
