@@ -37,6 +37,11 @@ if TYPE_CHECKING:
 ENTRY_POINT_GROUP = "cosim.controllers"
 
 
+
+class PresetError(ValueError):
+    """A controller preset file is wrong; the message names the file and the field. (Here, not beside the
+    presets, so that the CLI can name it even when a preset breaks the import that registers the presets.)"""
+
 @dataclass(frozen=True, slots=True)
 class ControllerContext:
     """What a controller may know of the world before it starts (units in the names).

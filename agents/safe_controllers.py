@@ -27,7 +27,7 @@ from agents.base import Command, Controller
 from agents.controllers import MPS_TO_KMH, load_policy
 from agents.fusion import FusionWeights, fuse
 from agents.inference import DDPGController  # torch-free
-from agents.registry import ControllerContext, register
+from agents.registry import ControllerContext, PresetError, register
 from agents.safety import (
     FALLBACK_ACCEL,
     EgoState,
@@ -153,10 +153,6 @@ DEFAULT_SAFETY = SafetyParams()
 
 
 # ------------------------------------------------------------------------------------------ presets
-class PresetError(ValueError):
-    """A preset file is wrong; the message names the file and the field."""
-
-
 def params_from_dict(data: dict[str, Any], source: str) -> SafetyParams:
     """SafetyParams from a preset's ``[params]`` table (``[params.profile]`` for the speed profile); what it does
     not state is ``fusion_safe``'s default."""

@@ -21,12 +21,13 @@ EXIT_BAD_INPUT = 2
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
     from agents.inference import CheckpointError
+    from agents.registry import PresetError
     from cosim.runner import OutputError
     from cosim.scenario import ScenarioError
     from cosim.tracks import TrackError
 
     types: list[type[BaseException]] = [
-        ScenarioError, TrackError, CheckpointError, OutputError, KeyError, FileNotFoundError,
+        ScenarioError, TrackError, CheckpointError, PresetError, OutputError, KeyError, FileNotFoundError,
     ]
     return tuple(types)
 
@@ -182,15 +183,15 @@ def _track_error_context(args: argparse.Namespace, exc: BaseException) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser(argv)
-    args = parser.parse_args(argv)
+    args: argparse.Namespace | None = None
     try:
+        args = build_parser(argv).parse_args(argv)  # building it registers the presets, which may be wrong
         return int(args.func(args))
     except _bad_input_types() as exc:
         from cosim.tracks import TrackError
 
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
-        if isinstance(exc, TrackError):
+        if isinstance(exc, TrackError) and args is not None:
             msg = _track_error_context(args, exc) + msg
         msg = " ".join(str(msg).split())  # one line, even for netconvert's multi-line stderr
         print(f"cosim: error: {msg}", file=sys.stderr)

@@ -9,6 +9,7 @@ contain. The commands run concurrently once per module (each start of the CLI im
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -328,3 +329,16 @@ def test_a_good_scenario_on_the_corpus_net_runs(tmp_path: Path) -> None:
     res = _cli("run", str(scn), "--controller", "tracking", "--out", str(out))
     assert res.returncode == 0, res.stderr
     assert (out / "trace.parquet").is_file()
+
+
+def test_a_bad_user_preset_is_one_line_naming_the_file_and_field(tmp_path: Path) -> None:
+    """A preset found through COSIM_PRESETS breaks the import that registers the presets: still one line."""
+    preset = tmp_path / "my_safe.toml"
+    preset.write_text('name = "my_safe"\n[params]\noff_axis_policy_steer = 2.0\n')
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli", "run", "oval_empty", "--controller", "my_safe",
+                           "--duration", "5", "--out", str(tmp_path / "out")], capture_output=True, text=True,
+                          env={**os.environ, "COSIM_PRESETS": str(tmp_path)}, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.startswith(f"cosim: error: {preset}: params:"), proc.stderr
+    assert "off_axis_policy_steer" in proc.stderr and "Traceback" not in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1 and not (tmp_path / "out").exists()
