@@ -1,8 +1,10 @@
 """Batch throughput: the same runs with 2 workers against 1 worker, and the per-run overhead outside SUMO.
 
-    python benchmarks/batch_throughput.py [--runs 8] [--duration 60] [--controller tracking] [--csv out.csv]
+    python -m benchmarks.batch_throughput [--runs 8] [--duration 60] [--controller tracking] [--csv out.csv]
 
-Each batch starts its own worker processes (spawn), so the wall time includes process start. The overhead
+Each batch starts its own worker processes, so the wall time includes process start. Beside each batch, the
+same runs in 1 or 2 plain processes (a fixed share each, no supervisor: :mod:`benchmarks.machine_ceiling`)
+give the machine's ceiling for the 2-vs-1 ratio in the same run. The overhead
 breakdown comes from the workers' own timings (``timings.csv`` of each batch): process start (spawn +
 imports, once per worker, spread over its runs), scenario load, SUMO start (``SumoSession.start``: libsumo
 start + inserting the traffic), SUMO close, writing the result files, and the supervisor round trip (pipe,
@@ -20,6 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from benchmarks.machine_ceiling import in_processes
 from cosim.batch import make_jobs, run_batch
 
 
@@ -104,10 +107,13 @@ def main() -> None:
     make_jobs([args.scenario], [args.controller], [0])  # build the track's net before timing anything
     load_before = os.getloadavg()[0]
     rows = []
-    for _ in range(args.repeat):  # interleaved, so a load change on a shared machine hits both settings
-        for w in (1, 2):
+    plain: dict[int, list[float]] = {1: [], 2: []}  # the same runs in plain processes: the machine's ceiling
+    jobs = make_jobs([args.scenario], [args.controller], range(args.runs), duration_s=args.duration)
+    for rep in range(args.repeat):  # interleaved, so a load change on a shared machine hits both settings
+        for w in ((1, 2) if rep % 2 == 0 else (2, 1)):
             with tempfile.TemporaryDirectory(prefix="cosim-bench-") as tmp:
                 rows.append(measure(w, args.runs, args.duration, args.controller, args.scenario, Path(tmp)))
+                plain[w].append(in_processes("runs", jobs, w, Path(tmp) / "plain")["wall_s"])
     all_rows = pd.DataFrame(rows)
     df = all_rows.loc[all_rows.groupby("workers")["wall_s"].idxmin()].set_index("workers")
     print(f"CPUs: {os.cpu_count()}, 1-min load average before: {load_before:.2f}, after: {os.getloadavg()[0]:.2f}"
@@ -118,6 +124,9 @@ def main() -> None:
         print(f"{args.runs} runs of {args.scenario} with {args.controller}, {args.duration:g} s each")
         print(df.T.to_string())
     print(f"throughput 2 workers / 1 worker: {ratio:.2f}x (goal >= 1.8x)")
+    ceiling = min(plain[1]) / min(plain[2])
+    print(f"the same runs in 1 / 2 plain processes (no supervisor; benchmarks.machine_ceiling): {ceiling:.2f}x;"
+          f" the batch gets {ratio / ceiling:.3f} of it")
     if args.csv:
         df.assign(speedup_2_vs_1=ratio).to_csv(args.csv)
         print(f"wrote {args.csv}")

@@ -525,8 +525,9 @@ def section_ddpg(res: Results, cfg: Settings, before_rev: str | None = None) -> 
 # --------------------------------------------------------------------------------------------- 4. batch
 def section_batch(res: Results, cfg: Settings) -> None:
     from benchmarks.batch_throughput import measure
+    from benchmarks.machine_ceiling import WORKLOADS, in_processes, summarize, workload_items
     from cosim.batch import make_jobs
-    from cosim.scenario import SCENARIO_DIR
+    from cosim.scenario import SCENARIO_DIR, load_scenario
 
     base = (SCENARIO_DIR / "oval_traffic30.toml").read_text()
     assert "count = 30" in base
@@ -547,15 +548,25 @@ def section_batch(res: Results, cfg: Settings) -> None:
         configs = list(dict.fromkeys(configs))
         walls: dict[tuple[int, int, int], list[float]] = {c: [] for c in configs}
         info: dict[tuple[int, int, int], list[dict]] = {c: [] for c in configs}
+        # the machine's ceiling in the same run: the same runs, bare SUMO and a tight loop in 1 and 2 plain
+        # processes (benchmarks.machine_ceiling), interleaved with the batches
+        ceiling_jobs = make_jobs([scn[PROFILE_VEHICLES]], [CONTROLLER], range(most), duration_s=cfg.batch_duration_s)
+        steps = round(cfg.batch_duration_s / load_scenario(scn[PROFILE_VEHICLES]).step_length_s)
+        ceiling: dict[tuple[str, int], list[dict[str, float]]] = {}
         k = 0
-        for _ in range(cfg.batch_repeats):
-            for c in configs:
+        for rep in range(cfg.batch_repeats):
+            for c in (configs if rep % 2 == 0 else configs[::-1]):  # alternate the order over the repeats
                 w, r, v = c
                 # a run whose ego leaves the road ends early ("lost"): accepted, counted in the table
                 m = measure(w, r, cfg.batch_duration_s, CONTROLLER, scn[v], tmp / f"b{k}", ok_status=("ok", "lost"))
                 k += 1
                 walls[c].append(m["wall_s"])
                 info[c].append(m)
+            for kind in WORKLOADS:
+                for procs in ((1, 2) if rep % 2 == 0 else (2, 1)):
+                    items = workload_items(kind, ceiling_jobs, steps)
+                    ceiling.setdefault((kind, procs), []).append(in_processes(kind, items, procs, tmp / f"c{k}"))
+                    k += 1
     wl = {c: median(x) for c, x in walls.items()}
     one, two = wl[(1, most, PROFILE_VEHICLES)], wl[(2, most, PROFILE_VEHICLES)]
     dur = f"{cfg.batch_duration_s:g} s runs, {CONTROLLER}"
@@ -580,6 +591,19 @@ def section_batch(res: Results, cfg: Settings) -> None:
                 note="below the workers: other processes held the cores")
         res.add("batch", f"  {c[0]} worker(s): worker CPU per run", median([m["worker_cpu_s_per_run"] for m in ms]),
                 "s", headline=True)
+    ceil = summarize(ceiling)
+    names = {"runs": f"the same {most} runs (execute_job) in plain processes",
+             "sumo": f"bare SUMO stepping of the same traffic ({most} x {steps} steps)",
+             "loop": f"tight Python loop ({most} chunks, little memory traffic)"}
+    for kind, cr in ceil.items():
+        res.add("batch", f"ceiling: {names[kind]}, 2 vs 1 processes", cr["speedup"], "x", "", None, None,
+                headline=True, note=f"wall {cr['wall_1_s']:.3f} s (1) / {cr['wall_2_s']:.3f} s (2); "
+                f"cores {cr['cores_1']:.2f} / {cr['cores_2']:.2f}")
+        res.add("batch", f"  {kind}: CPU per item, 2 processes vs 1", cr["cpu_per_item_2_s"], "s", "1 process",
+                cr["cpu_per_item_1_s"], cr["cpu_inflation"], headline=True,
+                note="> 1: an item costs more CPU when both cores work")
+    res.add("batch", "batch 2-vs-1 speed-up / the same runs' 2-vs-1 in plain processes", (one / two) / ceil["runs"]["speedup"],
+            "", "", None, None, headline=True, note="1 = the batch machinery costs nothing; the rest is the machine")
     r0 = min(cfg.batch_runs)
     base_wall = wl[(2, r0, PROFILE_VEHICLES)]
     for r in cfg.batch_runs:
