@@ -68,6 +68,34 @@ def test_batch_gives_one_row_per_run_equal_to_a_direct_run(batch: tuple[Path, pd
     assert len(trace) == direct["steps"]
 
 
+def _one_frame_per_row(rows: list[pd.DataFrame]) -> pd.DataFrame:
+    """How the batch summary was built before (one frame per run, concatenated): the reference."""
+    from cosim.batch.jobs import IDENTITY_COLUMNS
+
+    cols0 = [*SUMMARY_COLUMNS, *IDENTITY_COLUMNS]
+    df = pd.concat([f.dropna(axis=1, how="all") for f in rows], ignore_index=True)
+    cols = [c for c in cols0 if c in df.columns] + [c for c in df.columns if c not in cols0]
+    return df.reindex(columns=list(dict.fromkeys([*cols0, *cols]))).reset_index(drop=True)
+
+
+def test_summary_is_the_concatenation_of_the_runs_rows(batch: tuple[Path, pd.DataFrame, list[Job]]) -> None:
+    """The summary (built at once from the rows) is the frame of concatenating one frame per run (ok, error
+    and failed runs), also with columns that only some runs have, of every kind."""
+    from cosim.batch import collect_summary
+
+    out, summary, jobs = batch
+    frames = [pd.read_parquet(run_dir(out, j) / "summary.parquet") for j in jobs]
+    pd.testing.assert_frame_equal(summary, _one_frame_per_row(frames), check_exact=True)
+    rows = {j.run_id: f.iloc[0].to_dict() for j, f in zip(jobs, frames, strict=True)}
+    extra = [{"x_int": 3}, {"x_bool": True, "x_str": "a"}, {"x_int": 4, "x_float": 0.5}, {"x_none": None},
+             {"x_str": None, "x_bool": False}, {}, {"x_int": 5, "x_str": "b"}, {"x_float": float("nan")}]
+    for (run_id, row), more in zip(rows.items(), extra, strict=True):
+        row.update(more)
+    reference = _one_frame_per_row([pd.DataFrame([r]) for r in rows.values()])
+    pd.testing.assert_frame_equal(collect_summary(out, jobs, rows), reference, check_exact=True)
+    assert reference["x_int"].dtype == "float64" and reference["x_bool"].dtype == object  # the cases are real
+
+
 def test_crashing_hanging_and_raising_runs_are_failed_and_the_others_finish(
     batch: tuple[Path, pd.DataFrame, list[Job]],
 ) -> None:

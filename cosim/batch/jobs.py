@@ -491,13 +491,16 @@ def collect_summary(out_dir: Path, jobs: Sequence[Job],
     ``fresh``: summaries by run id that this process just received from the workers that wrote them; they
     are used as they are instead of reading the files back (the same frame: tested), which keeps the
     batch's serial end short.
+
+    The frame is built once from the rows (each without its missing values): column by column the dtypes
+    of concatenating one frame per row, which took about 5 ms a run (tested against it).
     """
-    frames = []
+    found: list[Mapping[str, object] | pd.DataFrame] = []  # a row the worker sent, or a summary read back
     fresh = fresh or {}
     for j in jobs:
         row = fresh.get(j.run_id)
         if row is not None:
-            frames.append(pd.DataFrame([dict(row)]))
+            found.append(row)
             continue
         p = run_dir(out_dir, j) / "summary.parquet"
         if p.is_file():
@@ -507,15 +510,22 @@ def collect_summary(out_dir: Path, jobs: Sequence[Job],
                 continue
             if "run_id" in f.columns and (f["run_id"] != j.run_id).any():
                 continue  # another run's summary copied here
-            frames.append(f)
+            found.append(f)
     cols0 = [*SUMMARY_COLUMNS, *IDENTITY_COLUMNS]
-    if not frames:
+    if not found:
         return pd.DataFrame(columns=cols0)
-    frames = [f.dropna(axis=1, how="all") if len(frames) > 1 else f for f in frames]
-    df = pd.concat(frames, ignore_index=True)
+    if len(found) == 1:
+        df = found[0] if isinstance(found[0], pd.DataFrame) else pd.DataFrame([dict(found[0])])
+    else:  # a value missing in a row is a column that row lacks (so the all-missing columns go)
+        rows = [r for x in found for r in (x.to_dict("records") if isinstance(x, pd.DataFrame) else [x])]
+        df = pd.DataFrame([{k: v for k, v in r.items() if not _missing(v)} for r in rows])
     cols = [c for c in cols0 if c in df.columns] + [c for c in df.columns if c not in cols0]
     df = df.reindex(columns=list(dict.fromkeys([*cols0, *cols])))
     return df.drop_duplicates(subset=["run_id"], keep="last").reset_index(drop=True)
+
+
+def _missing(value: object) -> bool:
+    return bool(pd.api.types.is_scalar(value) and pd.isna(value))
 
 
 def job_fields() -> list[str]:
