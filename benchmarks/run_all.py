@@ -17,7 +17,9 @@ load average at the start and end is reported with the machine). Sections:
    loop of the same networks and losses, and against the arithmetic floor (matmul FLOPs of one update /
    torch.mm FLOP/s measured here).
 4. ``batch``: batch wall time with 1 and 2 workers (:mod:`benchmarks.batch_throughput`), and how a batch's
-   cost grows with its number of runs and with the background traffic.
+   cost grows with its number of runs and with the background traffic; beside it the machine's own 2-vs-1
+   ceiling (the same runs, bare SUMO and a tight loop in 1 and 2 plain processes:
+   :mod:`benchmarks.machine_ceiling`).
 5. ``profile``: where one co-simulation step's time goes (fusion, 30 vehicles): the real World, each of its
    named stages timed by its ``on_stage`` hook, and the runner's parts (controller, row, end checks).
 
@@ -74,7 +76,7 @@ QUICK = Settings(cosim_steps=600, cosim_repeats=2, latency_steps=1500, latency_r
                  profile_steps=1500, profile_repeats=2)
 GOALS = Settings(vehicles=(0, 30), cosim_steps=600, cosim_repeats=3, latency_steps=1500, latency_repeats=3,
                  ddpg_updates=100, ddpg_repeats=3, batch_runs=(2, 8), batch_vehicles=(30,), batch_duration_s=60.0,
-                 batch_repeats=2, profile_steps=1500, profile_repeats=2)
+                 batch_repeats=3, profile_steps=1500, profile_repeats=2)
 """The issue's goal figures only (30 vehicles; 2 and 8 runs of 60 s): what the README's table reports."""
 CONTROLLER = "fusion"
 PROFILE_VEHICLES = 30
@@ -602,8 +604,12 @@ def section_batch(res: Results, cfg: Settings) -> None:
         res.add("batch", f"  {kind}: CPU per item, 2 processes vs 1", cr["cpu_per_item_2_s"], "s", "1 process",
                 cr["cpu_per_item_1_s"], cr["cpu_inflation"], headline=True,
                 note="> 1: an item costs more CPU when both cores work")
-    res.add("batch", "batch 2-vs-1 speed-up / the same runs' 2-vs-1 in plain processes", (one / two) / ceil["runs"]["speedup"],
-            "", "", None, None, headline=True, note="1 = the batch machinery costs nothing; the rest is the machine")
+    b1, b2 = walls[(1, most, PROFILE_VEHICLES)], walls[(2, most, PROFILE_VEHICLES)]
+    p1, p2 = ([m["wall_s"] for m in ceiling[("runs", n)]] for n in (1, 2))
+    paired = [(x1 / x2) / (y1 / y2) for x1, x2, y1, y2 in zip(b1, b2, p1, p2, strict=True)]
+    res.add("batch", "batch 2-vs-1 speed-up / the same runs' 2-vs-1 in plain processes", median(paired), "", "",
+            None, None, headline=True, note="median over the repeats of each repeat's pair of ratios; 1 = the batch "
+            "machinery costs nothing, the rest is the machine: " + ", ".join(f"{x:.3f}" for x in paired))
     r0 = min(cfg.batch_runs)
     base_wall = wl[(2, r0, PROFILE_VEHICLES)]
     for r in cfg.batch_runs:
