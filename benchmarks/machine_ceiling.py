@@ -34,6 +34,24 @@ LOOP_CHUNK = 1_000_000
 """Iterations of one unit of the ``loop`` workload (about 0.12 s of CPU here)."""
 
 
+def foreign_cpu_clock() -> tuple[float, float]:
+    """(CPU seconds the whole machine has been busy, CPU seconds of this process and its waited-for children).
+
+    The difference of two readings' differences is what other processes took in between (Linux
+    ``/proc/stat``; NaN elsewhere): on a shared machine, the figures measured while it was large are the
+    other processes' as much as ours.
+    """
+    own = sum(getattr(resource.getrusage(who), f) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)
+              for f in ("ru_utime", "ru_stime"))
+    try:
+        with open("/proc/stat") as f:
+            ticks = [int(x) for x in f.readline().split()[1:]]
+    except (OSError, ValueError):
+        return float("nan"), own
+    busy = sum(ticks[:8]) - ticks[3] - ticks[4]  # all but idle and iowait (guest time is inside user)
+    return busy / os.sysconf("SC_CLK_TCK"), own
+
+
 def spin(n: int) -> int:
     """A tight integer loop (a linear congruential generator): the interpreter's few KB of hot code and data."""
     x = 1
@@ -145,6 +163,7 @@ def main() -> None:
     kinds = args.workloads.split(",")
     print(f"load average before: {os.getloadavg()}")
     samples: dict[tuple[str, int], list[dict[str, float]]] = {}
+    busy0, own0, t_all = *foreign_cpu_clock(), time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="cosim-ceiling-") as tmpd:
         k = 0
         for rep in range(args.repeat):
@@ -164,7 +183,9 @@ def main() -> None:
                     samples.setdefault((kind, procs), []).append(m)
                     print(f"{kind:6s} {procs} proc: wall {m['wall_s']:.3f} s, CPU/item {m['cpu_s_per_item']:.4f} s,"
                           f" cores {m['cores_used']:.2f}", flush=True)
-    print(f"load average after: {os.getloadavg()}")
+    busy1, own1 = foreign_cpu_clock()
+    print(f"load average after: {os.getloadavg()}; other processes took {(busy1 - busy0) - (own1 - own0):.2f} CPU s"
+          f" of the {(os.cpu_count() or 1) * (time.perf_counter() - t_all):.1f} the cores had")
     res = summarize(samples)
     if "batch" in kinds:
         one, two = samples[("batch", 1)], samples[("batch", 2)]

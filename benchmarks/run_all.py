@@ -527,7 +527,13 @@ def section_ddpg(res: Results, cfg: Settings, before_rev: str | None = None) -> 
 # --------------------------------------------------------------------------------------------- 4. batch
 def section_batch(res: Results, cfg: Settings) -> None:
     from benchmarks.batch_throughput import measure
-    from benchmarks.machine_ceiling import WORKLOADS, in_processes, summarize, workload_items
+    from benchmarks.machine_ceiling import (
+        WORKLOADS,
+        foreign_cpu_clock,
+        in_processes,
+        summarize,
+        workload_items,
+    )
     from cosim.batch import make_jobs
     from cosim.scenario import SCENARIO_DIR, load_scenario
 
@@ -556,6 +562,8 @@ def section_batch(res: Results, cfg: Settings) -> None:
         steps = round(cfg.batch_duration_s / load_scenario(scn[PROFILE_VEHICLES]).step_length_s)
         ceiling: dict[tuple[str, int], list[dict[str, float]]] = {}
         k = 0
+        busy0, own0 = foreign_cpu_clock()
+        t_section = time.perf_counter()
         for rep in range(cfg.batch_repeats):
             for c in (configs if rep % 2 == 0 else configs[::-1]):  # alternate the order over the repeats
                 w, r, v = c
@@ -569,6 +577,8 @@ def section_batch(res: Results, cfg: Settings) -> None:
                     items = workload_items(kind, ceiling_jobs, steps)
                     ceiling.setdefault((kind, procs), []).append(in_processes(kind, items, procs, tmp / f"c{k}"))
                     k += 1
+        busy1, own1 = foreign_cpu_clock()
+        section_s = time.perf_counter() - t_section
     wl = {c: median(x) for c, x in walls.items()}
     one, two = wl[(1, most, PROFILE_VEHICLES)], wl[(2, most, PROFILE_VEHICLES)]
     dur = f"{cfg.batch_duration_s:g} s runs, {CONTROLLER}"
@@ -607,6 +617,10 @@ def section_batch(res: Results, cfg: Settings) -> None:
     b1, b2 = walls[(1, most, PROFILE_VEHICLES)], walls[(2, most, PROFILE_VEHICLES)]
     p1, p2 = ([m["wall_s"] for m in ceiling[("runs", n)]] for n in (1, 2))
     paired = [(x1 / x2) / (y1 / y2) for x1, x2, y1, y2 in zip(b1, b2, p1, p2, strict=True)]
+    foreign = (busy1 - busy0) - (own1 - own0)
+    res.add("batch", "CPU other processes took during these batches", foreign, "CPU s", "the cores' time",
+            (os.cpu_count() or 1) * section_s, foreign / ((os.cpu_count() or 1) * section_s), headline=True,
+            note="from /proc/stat: well above 0, the 2-vs-1 figures are the other processes' as much as ours")
     res.add("batch", "batch 2-vs-1 speed-up / the same runs' 2-vs-1 in plain processes", median(paired), "", "",
             None, None, headline=True, note="median over the repeats of each repeat's pair of ratios; 1 = the batch "
             "machinery costs nothing, the rest is the machine: " + ", ".join(f"{x:.3f}" for x in paired))
