@@ -635,7 +635,8 @@ PROFILE_PARTS = (
 )
 
 
-def profiled_run(steps: int, seed: int = 0, record: list | None = None) -> tuple[dict[str, float], float, list]:
+def profiled_run(steps: int, seed: int = 0, record: list | None = None,
+                 record_sensors: list | None = None) -> tuple[dict[str, float], float, list]:
     """The runner's loop around the real :class:`cosim.world.World`, its stages timed by the world's own hook.
 
     Like :func:`cosim.runner.run_episode`, the episode ends early when the ego is lost (off the road or
@@ -682,6 +683,8 @@ def profiled_run(steps: int, seed: int = 0, record: list | None = None) -> tuple
             if record is not None:
                 st = snap.ego
                 record.append((st.x, st.y, st.yaw, st.speed))
+            if record_sensors is not None:
+                record_sensors.append(snap.sensors)
             if lost:
                 break
         t0 = pc()
@@ -693,9 +696,17 @@ def profiled_run(steps: int, seed: int = 0, record: list | None = None) -> tuple
     return acc, wall, rows
 
 
-def moved_ego_sumo_only(track_poses: list[tuple[float, float, float, float]], seed: int = 0) -> float:
-    """Seconds per step of SUMO alone with the ego placed along a recorded co-sim path (moveToXY + step)."""
+def moved_ego_sumo_only(track_poses: list[tuple[float, float, float, float]], seed: int = 0,
+                        sensors: list | None = None) -> float:
+    """Seconds per step of SUMO alone with the ego placed along a recorded co-sim path (moveToXY + step).
+
+    With ``sensors`` (the snapshots recorded along that path), each step also reads the neighbours from the
+    subscription and runs the controller on the recorded snapshot: the least a co-simulation step can do (SUMO
+    must place the ego, the ego must see its neighbours, the controller must decide), with no world around it.
+    """
+    from agents.registry import make_controller
     from benchmarks.cosim_speed import bench_scenario
+    from cosim.runner import controller_context
     from cosim.session import SumoSession
     from cosim.tracks import load_track
     from cosim.world import World
@@ -703,16 +714,28 @@ def moved_ego_sumo_only(track_poses: list[tuple[float, float, float, float]], se
     scn = bench_scenario(PROFILE_VEHICLES, len(track_poses))
     w = World(scn, seed=seed)  # for the ego's size and the same first step as the co-sim
     session = SumoSession(scn, load_track(scn.track, scn.loop_edges), seed, w.params.length, w.params.width)
+    ctrl = make_controller(CONTROLLER, controller_context(scn)) if sensors is not None else None
     session.start()
     try:
         move, step = session.move_ego, session.step
         x, y, yaw, v = track_poses[0]
         move(x, y, yaw, v)
         step()
+        if ctrl is None:
+            t0 = time.perf_counter()
+            for x, y, yaw, v in track_poses:
+                move(x, y, yaw, v)
+                step()
+            return (time.perf_counter() - t0) / len(track_poses)
+        assert sensors is not None and len(sensors) == len(track_poses)
+        ctrl.reset(seed)
+        act, neighbours = ctrl.act, session.neighbours
         t0 = time.perf_counter()
-        for x, y, yaw, v in track_poses:
+        for (x, y, yaw, v), snap in zip(track_poses, sensors, strict=True):
+            act(snap)
             move(x, y, yaw, v)
             step()
+            neighbours()
         return (time.perf_counter() - t0) / len(track_poses)
     finally:
         session.close()
@@ -729,21 +752,23 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
     compiled = geometry._rays
     rays_np: list[float] = []
     rays_c: list[float] = []
-    accs, walls, floors, bares = [], [], [], []  # per repeat: per-step figures
+    accs, walls, floors, minimals, bares = [], [], [], [], []  # per repeat: per-step figures
     done = []
     for _ in range(cfg.profile_repeats):  # interleaved with its two SUMO-only baselines
         acc_r = dict.fromkeys((k for k, _, _ in PROFILE_PARTS), 0.0)
-        wall_r = floor_r = bare_r = 0.0
+        wall_r = floor_r = minimal_r = bare_r = 0.0
         n_r = 0
         for seed in range(n_ep):
             poses: list = []
-            acc, wall, rows = profiled_run(ep_steps, seed=seed, record=poses)
+            snaps: list = []
+            acc, wall, rows = profiled_run(ep_steps, seed=seed, record=poses, record_sensors=snaps)
             n = len(rows)
             for key in acc_r:
                 acc_r[key] += acc[key]
             wall_r += wall
             n_r += n
             floor_r += moved_ego_sumo_only(poses, seed) * n
+            minimal_r += moved_ego_sumo_only(poses, seed, sensors=snaps) * n
             bare_r += n / bare_steps_per_s(bench_scenario(PROFILE_VEHICLES, ep_steps), n, seed)
             if compiled is not None:  # the same episode with the numpy range finders (before cosim/_rays.c)
                 geometry._rays = None
@@ -756,6 +781,7 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
         accs.append({k: v / n_r for k, v in acc_r.items()})
         walls.append(wall_r / n_r)
         floors.append(floor_r / n_r)
+        minimals.append(minimal_r / n_r)
         bares.append(bare_r / n_r)
         done.append(n_r)
     total_us = median(walls) * 1e6
@@ -781,6 +807,13 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
             "step total", total_us, floor_us / total_us, note="what SUMO costs the co-sim, no Python around it")
     res.add("profile", "SUMO alone, ego driven by SUMO (bare)", bare_us, "us/step", "SUMO alone, ego moved",
             floor_us, bare_us / floor_us)
+    res.add("profile", "bare step / SUMO alone with the ego moved", floor_us, "us/step", "bare", bare_us,
+            bare_us / floor_us, headline=True, note="the ceiling of any loop that moves the ego in SUMO")
+    minimal_us = median(minimals) * 1e6
+    res.add("profile", "bare step / SUMO + neighbour read + controller on the recorded snapshots, nothing else",
+            minimal_us, "us/step", "bare", bare_us, bare_us / minimal_us, ">= 0.5", bare_us / minimal_us >= 0.5,
+            headline=True, note="the ceiling of a loop with this controller, with sensors, dynamics, collisions "
+            "and records free")
     res.add("profile", "co-sim step / bare step (this section)", total_us, "us/step", "bare", bare_us,
             bare_us / total_us, ">= 0.5", bare_us / total_us >= 0.5, note="ratio = bare / co-sim (runner loop)")
     res.add("profile", "a step at 0.5 x bare speed may take", 2 * bare_us, "us/step", "step total", total_us,
