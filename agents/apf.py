@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from agents.base import NOTHING_EXTRA, Command
+from cosim.checks import check_numbers
 from cosim.sensors import N_SECTORS, SECTOR_DEG, SENSOR_RANGE_M, TorcsSensors
 
 try:  # the compiled sector sums (cosim/_step.c, built by pip install); the Python loop otherwise
@@ -80,14 +81,8 @@ class APFParams:
     min_distance_m: float = 0.5
 
     def __post_init__(self) -> None:
-        for name in ("k_fx", "k_fy", "eta", "sensor_range_m", "cutoff_m", "min_distance_m"):
-            value = getattr(self, name)
-            if not math.isfinite(value):
-                raise ValueError(f"APFParams.{name} must be finite, got {value!r}")
-        for name in ("eta", "sensor_range_m", "cutoff_m", "min_distance_m"):
-            value = getattr(self, name)
-            if value <= 0.0:
-                raise ValueError(f"APFParams.{name} must be > 0, got {value!r}")
+        check_numbers(self, ("k_fx", "k_fy"))
+        check_numbers(self, ("eta", "sensor_range_m", "cutoff_m", "min_distance_m"), 0.0, lo_open=True)
 
     def max_abs_per_vehicle(self) -> tuple[float, float]:
         """Largest |delta_f|, |tau_f| one vehicle can produce (at the distance floor)."""

@@ -51,6 +51,7 @@ from agents.safety import (
 )
 from agents.speed_profile import ProfilePoint, SpeedProfile, SpeedProfileParams
 from agents.tracking import PAPER_TRACKING, PathTrackingController
+from cosim.checks import check_numbers
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
 from cosim.sensors import TorcsSensors
@@ -130,19 +131,10 @@ class SafetyParams:
 
     def __post_init__(self) -> None:
         FusionWeights(self.alpha, self.beta, self.lam)  # validates the weights
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if f.name == "profile":
-                continue
-            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"SafetyParams.{f.name} must be a finite number >= 0, got {value!r}")
-        for name in ("rss_a_bmin", "rss_a_bmax", "idm_a_max", "idm_b", "lat_horizon_s", "cruise_factor",
-                     "cut_in_tau_s", "lane_change_rate_mps"):
-            if getattr(self, name) <= 0.0:
-                raise ValueError(f"SafetyParams.{name} must be > 0, got {getattr(self, name)!r}")
-        for name in ("keep_speed", "off_axis_policy_steer"):
-            if getattr(self, name) > 1.0:
-                raise ValueError(f"SafetyParams.{name} must be in [0, 1], got {getattr(self, name)!r}")
+        check_numbers(self, (f.name for f in fields(self) if f.name != "profile"), 0.0)
+        check_numbers(self, ("rss_a_bmin", "rss_a_bmax", "idm_a_max", "idm_b", "lat_horizon_s", "cruise_factor",
+                             "cut_in_tau_s", "lane_change_rate_mps"), 0.0, lo_open=True)
+        check_numbers(self, ("keep_speed", "off_axis_policy_steer"), 0.0, 1.0)
         if self.ttc_crit_s >= self.ttc_warn_s:
             raise ValueError("SafetyParams.ttc_crit_s must be < ttc_warn_s")
         if not self.beta <= self.beta_max <= 1.0:

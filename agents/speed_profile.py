@@ -28,10 +28,11 @@ time planners (e.g. Velenis & Tsiotras 2008; Lipp & Boyd 2014).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
+from cosim.checks import check_numbers
 from cosim.dynamics import GRAVITY
 from cosim.geometry import Track
 
@@ -52,11 +53,8 @@ class SpeedProfileParams:
     min_speed_mps: float = 3.0
 
     def __post_init__(self) -> None:
-        for name, value in self.__dict__.items():
-            if not (math.isfinite(value) and value > 0.0):
-                raise ValueError(f"SpeedProfileParams.{name} must be finite and > 0, got {value!r}")
-        if self.lat_share > 1.0:
-            raise ValueError(f"SpeedProfileParams.lat_share must be <= 1, got {self.lat_share!r}")
+        check_numbers(self, (f.name for f in fields(self)), 0.0, lo_open=True)
+        check_numbers(self, ("lat_share",), 0.0, 1.0, lo_open=True)
 
 
 DEFAULT_PROFILE = SpeedProfileParams()

@@ -38,6 +38,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from agents.base import NOTHING_EXTRA, Command
+from cosim.checks import check_numbers
 from cosim.sensors import TorcsSensors
 
 
@@ -64,13 +65,9 @@ class TrackingParams:
     brake_margin_kmh: float = 10.0
 
     def __post_init__(self) -> None:
-        for name, value in self.__dict__.items():
-            if not math.isfinite(value):
-                raise ValueError(f"TrackingParams.{name} must be finite, got {value!r}")
-        for name in ("target_speed_kmh", "steer_slowdown_kmh", "min_target_kmh", "throttle_step",
-                     "low_speed_kmh", "traction_spin_threshold", "traction_cut", "brake_margin_kmh"):
-            if getattr(self, name) < 0.0:
-                raise ValueError(f"TrackingParams.{name} must be >= 0, got {getattr(self, name)!r}")
+        check_numbers(self, ("eta1", "eta2"))
+        check_numbers(self, ("target_speed_kmh", "steer_slowdown_kmh", "min_target_kmh", "throttle_step",
+                             "low_speed_kmh", "traction_spin_threshold", "traction_cut", "brake_margin_kmh"), 0.0)
 
 
 PAPER_TRACKING = TrackingParams()

@@ -38,6 +38,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
+from cosim.checks import check_numbers
 from cosim.records import constructor
 
 try:  # the compiled single-track step (cosim/_step.c, built by pip install); the Python one otherwise
@@ -134,16 +135,15 @@ class VehicleParams:
     """Rolling resistance coefficient [-] (force = coefficient * m * g while moving)."""
 
     def __post_init__(self) -> None:
-        for name in (
+        check_numbers(self, (
             "mass", "yaw_inertia", "length", "width", "wheelbase", "lf", "track_width", "wheel_radius",
             "cornering_stiffness_front", "cornering_stiffness_rear", "long_slip_stiffness", "mu",
             "max_steer", "max_steer_rate", "engine_inertia", "wheel_inertia", "final_drive",
             "driveline_efficiency", "rpm_idle", "max_brake_decel", "peak_long_fraction",
-        ):
-            _check(name, getattr(self, name) > 0.0, "must be > 0")
-        for name in ("front_overhang", "engine_brake_torque", "drag_coefficient", "frontal_area",
-                     "air_density", "rolling_resistance", "brake_bias_front"):
-            _check(name, getattr(self, name) >= 0.0, "must be >= 0")
+        ), 0.0, lo_open=True)
+        check_numbers(self, ("front_overhang", "engine_brake_torque", "drag_coefficient", "frontal_area",
+                             "air_density", "rolling_resistance", "brake_bias_front"), 0.0)
+        check_numbers(self, ("rpm_launch", "rpm_shift_down", "rpm_shift_up", "rpm_redline"))
         _check("lf", self.lf < self.wheelbase, "must be < wheelbase")
         _check("front_overhang", self.lf + self.front_overhang <= self.length, "lf + front_overhang must be <= length")
         _check("max_steer", self.max_steer < 1.5, "must be < 1.5 rad")

@@ -45,7 +45,7 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     ("suite_like.toml", "track", ("suite file", "cosim batch"), False),
     ("bad_vehicle_id.toml", "vehicles[0].id", ("pattern", "'lead car!'"), False),
     ("unknown_vehicle_param.toml", "ego.vehicle", ("unknown vehicle parameter", "'wheel_base'"), True),
-    ("bad_vehicle_param.toml", "ego.vehicle", ("mass must be > 0",), False),
+    ("bad_vehicle_param.toml", "ego.vehicle", ("mass must be a finite number > 0",), False),
     ("start_beyond_loop.toml", "ego.start_s_m", ("5000.0 m is beyond the loop", "1200.3"), True),
     ("lateral_off_road.toml", "ego.lateral_offset_m", ("off the", "road"), False),
     ("vehicle_lane_missing.toml", "vehicles[0].lane", ("lane 7 does not exist", "3"), False),
