@@ -89,7 +89,7 @@ def test_summary_is_the_concatenation_of_the_runs_rows(batch: tuple[Path, pd.Dat
     rows = {j.run_id: f.iloc[0].to_dict() for j, f in zip(jobs, frames, strict=True)}
     extra = [{"x_int": 3}, {"x_bool": True, "x_str": "a"}, {"x_int": 4, "x_float": 0.5}, {"x_none": None},
              {"x_str": None, "x_bool": False}, {}, {"x_int": 5, "x_str": "b"}, {"x_float": float("nan")}]
-    for (run_id, row), more in zip(rows.items(), extra, strict=True):
+    for row, more in zip(rows.values(), extra, strict=True):
         row.update(more)
     reference = _one_frame_per_row([pd.DataFrame([r]) for r in rows.values()])
     pd.testing.assert_frame_equal(collect_summary(out, jobs, rows), reference, check_exact=True)
