@@ -25,16 +25,28 @@ module of its own that never imports torch (workers drive with it). Checkpoints 
 :func:`load_checkpoint`) are a plain dict of state_dicts + metadata written with ``torch.save`` atomically
 and read with ``weights_only=True``; every mismatch raises :class:`CheckpointError` naming the file and what differs.
 Each save also writes the actor's numpy sidecar ``NAME.npz`` (:func:`agents.inference.write_sidecar`).
+
+Subnormal floats (:func:`flushed_subnormals`): the critic's L2 weight decay, applied through Adam, shrinks the
+weights that get no gradient from the loss (the first layer's rows of dead ReLU units and the second layer's
+columns that read them) geometrically towards 0; in float32 they come to rest at a few units of the smallest
+subnormal (round-to-nearest of ``w * (1 - c)`` returns ``w``) instead of 0, as do Adam's first moments of
+zero-gradient weights (decay 0.9). After a few thousand updates of real training a third of the critic's
+second-layer weights are subnormal and every matmul touching them runs on the CPU's slow microcode path
+(a 64x400 @ 400x300 product: 27 ms against 0.1 ms). :meth:`DDPG.update` therefore runs with flush-to-zero
+and denormals-are-zero by default (``flush_subnormals``); ``flush_subnormals=False`` is the exact IEEE path
+the shipped ``ddpg_oval.pt`` was trained with.
 """
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import io
 import math
 import os
+import sys
 import tempfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -56,6 +68,40 @@ ACTION_NAMES: tuple[str, ...] = ("steer", "accel")
 def set_num_threads(n: int) -> None:
     """Set torch's intra-op CPU threads (1 is usually fastest for these small networks)."""
     torch.set_num_threads(int(n))
+
+
+_TINY = sys.float_info.min  # smallest normal double; a variable, so that the probe below is not constant-folded
+
+
+def subnormals_flushed() -> bool:
+    """Whether this thread's CPU floating-point mode flushes subnormals to 0 (probed: tiny * 0.5 == 0)."""
+    return _TINY * 0.5 == 0.0
+
+
+@contextlib.contextmanager
+def flushed_subnormals(on: bool = True) -> Iterator[None]:
+    """Within the block, float arithmetic treats subnormal inputs as 0 and flushes subnormal results to 0
+    (x86 FTZ + DAZ, ``torch.set_flush_denormal``), and torch runs on the calling thread alone; after it, the
+    thread's previous mode and torch's thread count are restored.
+
+    The mode is per thread: torch's intra-op worker threads would keep theirs, and a worker started inside
+    the block would inherit it for good, so the block sets ``torch.set_num_threads(1)`` (for the 400-300
+    networks and batch 64 of this project one thread is the fastest anyway). ``on`` False: a no-op (the
+    exact IEEE arithmetic).
+    """
+    if not on:
+        yield
+        return
+    before, threads = subnormals_flushed(), torch.get_num_threads()
+    if threads != 1:
+        torch.set_num_threads(1)
+    torch.set_flush_denormal(True)
+    try:
+        yield
+    finally:
+        torch.set_flush_denormal(before)
+        if threads != 1:
+            torch.set_num_threads(threads)
 
 
 # --------------------------------------------------------------------------------------------- config
@@ -254,8 +300,12 @@ def actor_loss(actor: Actor, critic: Critic, obs: torch.Tensor) -> torch.Tensor:
 class DDPG:
     """The DDPG learner: networks, targets, optimisers, replay buffer and OU noise."""
 
-    def __init__(self, config: DDPGConfig | None = None, num_threads: int | None = None) -> None:
+    def __init__(self, config: DDPGConfig | None = None, num_threads: int | None = None,
+                 flush_subnormals: bool = True) -> None:
         self.config = cfg = config or DDPGConfig()
+        self.flush_subnormals = flush_subnormals
+        """Run :meth:`update` in :func:`flushed_subnormals` (False: exact IEEE subnormals, 10-20x slower
+        after a few thousand updates; how ``ddpg_oval.pt`` was trained)."""
         if num_threads is not None:
             set_num_threads(num_threads)
         torch.manual_seed(cfg.seed)
@@ -296,7 +346,12 @@ class DDPG:
         """One critic and one actor gradient step, then soft target updates; returns the losses and mean Q.
 
         ``train_actor`` False: the critic's step and target update only (warming a critic up under a given
-        actor; the actor loss is still reported)."""
+        actor; the actor loss is still reported). Runs in :func:`flushed_subnormals` unless
+        ``flush_subnormals`` is False."""
+        with flushed_subnormals(self.flush_subnormals):
+            return self._update(batch, train_actor)
+
+    def _update(self, batch: Batch | None, train_actor: bool) -> dict[str, float]:
         cfg = self.config
         b = batch if batch is not None else self.buffer.sample(cfg.batch_size)
         obs, action = torch.from_numpy(np.asarray(b.obs, np.float32)), torch.from_numpy(np.asarray(b.action, np.float32))
@@ -496,7 +551,7 @@ def load_checkpoint(path: str | os.PathLike[str], expected_obs_layout: tuple[str
 
 
 def load_learner(path: str | os.PathLike[str], expected_obs_layout: tuple[str, ...] | None = None,
-                 num_threads: int | None = None) -> tuple[DDPG, CheckpointMetadata]:
+                 num_threads: int | None = None, flush_subnormals: bool = True) -> tuple[DDPG, CheckpointMetadata]:
     """Resume training from a learner checkpoint (the replay buffer is not stored: it starts empty)."""
     payload, cfg, meta = _load_validated(path, expected_obs_layout)
     p = Path(path)
@@ -507,7 +562,7 @@ def load_learner(path: str | os.PathLike[str], expected_obs_layout: tuple[str, .
         raise CheckpointError(f"{p}: learner checkpoint is missing keys {missing}")
     for what in ("critic", "actor_target", "critic_target"):
         _check_state(p, what, payload[what], cfg)
-    learner = DDPG(cfg, num_threads=num_threads)
+    learner = DDPG(cfg, num_threads=num_threads, flush_subnormals=flush_subnormals)
     learner.actor.load_state_dict(payload["actor"])
     learner.critic.load_state_dict(payload["critic"])
     learner.actor_target.load_state_dict(payload["actor_target"])

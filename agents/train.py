@@ -29,6 +29,12 @@ Deviations from the paper, all for training speed on a 2-core CPU (the paper tra
 * ``eps_start`` -> ``eps_end`` over ``eps_decay_steps``: the exploration noise scale decays linearly;
 * ``updates_per_step``: learner updates per env step (the paper: 1).
 
+Arithmetic, not method: the learner's updates flush subnormal floats to 0 (:func:`agents.ddpg.flushed_subnormals`),
+which keeps an update at its first-thousand-updates speed (exact IEEE subnormals make it 10-20x slower after a
+few thousand updates of real training). ``exact_subnormals`` (``cosim train --exact-subnormals``) is the exact
+path, the one ``agents/policies/ddpg_oval.pt`` was trained with; the two paths give different (each seeded and
+deterministic) runs.
+
 The training log (Parquet, one file) holds three kinds of rows, told apart by ``kind``:
 
 * ``episode``: return, length, laps, progress, termination reason, off-road flag, wall time;
@@ -131,7 +137,12 @@ class TrainConfig:
     reuse_sumo: bool = True
     """Restart episodes inside the running SUMO simulation on empty tracks (:meth:`cosim.world.World.restart_episode`)."""
     num_threads: int = 1
-    """torch intra-op threads (1 is fastest for 400-300 MLPs with batch 64 on this CPU)."""
+    """torch intra-op threads (1 is fastest for 400-300 MLPs with batch 64 on this CPU); learner updates that
+    flush subnormals (the default) run on one thread whatever this says (:func:`agents.ddpg.flushed_subnormals`)."""
+    exact_subnormals: bool = False
+    """Learner updates with exact IEEE subnormal arithmetic, as ``ddpg_oval.pt`` was trained; 10-20x slower
+    after a few thousand updates. False (default): updates flush subnormals to 0
+    (:func:`agents.ddpg.flushed_subnormals`): the same method, another (seeded, deterministic) float path."""
     progress: bool = True
     """Show a tqdm progress bar."""
     ddpg: dict[str, Any] = dataclasses.field(default_factory=dict)
@@ -451,7 +462,8 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
     first_clean: tuple[float, int] | None = None
     best_eval: dict[str, Any] = {}
     if resume is not None:
-        learner, meta = load_learner(resume, expected_obs_layout=observation_layout(), num_threads=cfg.num_threads)
+        learner, meta = load_learner(resume, expected_obs_layout=observation_layout(), num_threads=cfg.num_threads,
+                                     flush_subnormals=not cfg.exact_subnormals)
         step = int(meta.steps)
         ex = meta.extra or {}
         wall_offset = float(ex.get("wall_s", 0.0))
@@ -465,7 +477,7 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 rows = prev[prev["step"] <= step].to_dict("records")
                 break
     else:
-        learner = DDPG(cfg.ddpg_config(), num_threads=cfg.num_threads)
+        learner = DDPG(cfg.ddpg_config(), num_threads=cfg.num_threads, flush_subnormals=not cfg.exact_subnormals)
         if cfg.init_actor:
             init, _meta = load_checkpoint(cfg.init_actor, expected_obs_layout=observation_layout(), as_inference=False)
             assert isinstance(init, torch.nn.Module)
@@ -700,7 +712,8 @@ def _train_config(args: argparse.Namespace, ddpg_over: dict[str, Any]) -> TrainC
         updates_per_step=args.updates_per_step, throttle_bias=args.throttle_bias, brake_prob=args.brake_prob,
         eps_start=args.eps_start, eps_end=args.eps_end, eps_decay_steps=args.eps_decay_steps,
         eval_every=args.eval_every, log_every=args.log_every, checkpoint_every=args.checkpoint_every,
-        num_threads=args.num_threads, reuse_sumo=not args.slow_reset, progress=not args.no_progress, ddpg=ddpg_over,
+        num_threads=args.num_threads, exact_subnormals=args.exact_subnormals, reuse_sumo=not args.slow_reset,
+        progress=not args.no_progress, ddpg=ddpg_over,
         **_multitrack_args(args),
     )
 
@@ -771,6 +784,9 @@ def add_train_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--log-every", type=cliargs.positive_int, default=d.log_every)
     p.add_argument("--checkpoint-every", type=cliargs.nonneg_int, default=d.checkpoint_every)
     p.add_argument("--num-threads", type=cliargs.threads, default=d.num_threads)
+    p.add_argument("--exact-subnormals", action="store_true",
+                   help="exact IEEE subnormal floats in the learner updates (how ddpg_oval.pt was trained; "
+                        "10-20x slower after a few thousand updates); default: flushed to 0")
     p.add_argument("--slow-reset", action="store_true", help="restart SUMO at every episode")
     p.add_argument("--no-progress", action="store_true")
     p.add_argument("--ddpg", default="", help='JSON overrides of DDPGConfig, e.g. \'{"batch_size": 64}\'')

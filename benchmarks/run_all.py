@@ -15,7 +15,8 @@ load average at the start and end is reported with the machine). Sections:
    the APF, path tracking and ``fuse`` apart.
 3. ``ddpg``: ``DDPG().update()`` per second at the paper's sizes (batch 64, 400-300) against a plain torch
    loop of the same networks and losses, and against the arithmetic floor (matmul FLOPs of one update /
-   torch.mm FLOP/s measured here).
+   torch.mm FLOP/s measured here); then the learner after a segment of real training with exact subnormal
+   arithmetic, timed with and without flushing subnormals, against a fresh learner (:mod:`benchmarks.train_speed`).
 4. ``batch``: batch wall time with 1 and 2 workers (:mod:`benchmarks.batch_throughput`), and how a batch's
    cost grows with its number of runs and with the background traffic.
 5. ``profile``: where one co-simulation step's time goes (fusion, 30 vehicles): the real World, each of its
@@ -60,6 +61,7 @@ class Settings:
     latency_repeats: int = 7
     ddpg_updates: int = 200  # updates per timed block
     ddpg_repeats: int = 5
+    ddpg_train_steps: int = 5000  # env steps of real training (exact subnormals) before the trained learner is timed
     batch_runs: tuple[int, ...] = (2, 4, 8)
     batch_vehicles: tuple[int, ...] = (0, 30, 60)
     batch_duration_s: float = 60.0
@@ -70,10 +72,10 @@ class Settings:
 
 FULL = Settings()
 QUICK = Settings(cosim_steps=600, cosim_repeats=2, latency_steps=1500, latency_repeats=3, ddpg_updates=100,
-                 ddpg_repeats=3, batch_runs=(2, 4), batch_duration_s=30.0, batch_repeats=2,
+                 ddpg_repeats=3, ddpg_train_steps=3000, batch_runs=(2, 4), batch_duration_s=30.0, batch_repeats=2,
                  profile_steps=1500, profile_repeats=2)
 GOALS = Settings(vehicles=(0, 30), cosim_steps=600, cosim_repeats=3, latency_steps=1500, latency_repeats=3,
-                 ddpg_updates=100, ddpg_repeats=3, batch_runs=(2, 8), batch_vehicles=(30,), batch_duration_s=60.0,
+                 ddpg_updates=100, ddpg_repeats=3, ddpg_train_steps=4000, batch_runs=(2, 8), batch_vehicles=(30,), batch_duration_s=60.0,
                  batch_repeats=2, profile_steps=1500, profile_repeats=2)
 """The issue's goal figures only (30 vehicles; 2 and 8 runs of 60 s): what the README's table reports."""
 CONTROLLER = "fusion"
@@ -520,6 +522,31 @@ def section_ddpg(res: Results, cfg: Settings, before_rev: str | None = None) -> 
     res.add("ddpg", "learner achieved FLOP/s", ul * flops / 1e9, "GFLOP/s", "torch.mm 1024^3", rb / 1e9,
             ul * flops / rb)
     res.add("ddpg", "updates per block / repeats", f"{k} / {cfg.ddpg_repeats}")
+    section_ddpg_trained(res, cfg)
+
+
+def section_ddpg_trained(res: Results, cfg: Settings) -> None:
+    """The learner after real training (exact subnormals), with and without flushing them, vs a fresh one."""
+    from benchmarks.train_speed import measure
+
+    m = measure(cfg.ddpg_train_steps, cfg.ddpg_updates, cfg.ddpg_repeats)
+    u, s, n = m["ups"], m["subnormals"], f"{m['train_steps']} env steps ({m['train_updates']} updates)"
+    res.add("ddpg", f"learner after {n} of real training, exact subnormals", u["exact"], "updates/s",
+            "fresh learner, same replay data", u["fresh"], m["exact_over_fresh"],
+            note="the slowdown on subnormal floats (agents.ddpg)")
+    res.add("ddpg", "the same state, updates flushing subnormals (default)", u["flushed"], "updates/s",
+            "exact subnormals", u["exact"], m["flushed_over_exact"], headline=True)
+    res.add("ddpg", "flushed learner after training vs a fresh learner", u["flushed"], "updates/s",
+            "fresh learner", u["fresh"], m["flushed_over_fresh"], ">= 0.9 (no slowdown)",
+            m["flushed_over_fresh"] >= 0.9,
+            note="within 10 % (timing noise on a shared machine)")
+    res.add("ddpg", "subnormal critic fc2 weights after that training (exact)",
+            f"{s['critic_fc2_weights']} of {s['critic_fc2_weights_total']}",
+            note=f"critic Adam exp_avg {s['critic_exp_avg']}, actor exp_avg {s['actor_exp_avg']}, "
+                 f"actor weights {s['actor_weights']}")
+    windows = [w["learn_updates_per_s"] for w in m["windows"] if math.isfinite(w["learn_updates_per_s"])]
+    res.add("ddpg", "that training segment (exact subnormals)", m["train_wall_s"], "s",
+            note="updates/s in its 500-step windows: " + " ".join(f"{w:.0f}" for w in windows))
 
 
 # --------------------------------------------------------------------------------------------- 4. batch

@@ -1,4 +1,5 @@
-"""DDPG: shapes, bounds, soft update, TD target / critic loss by hand, numpy inference, checkpoints."""
+"""DDPG: shapes, bounds, soft update, TD target / critic loss by hand, numpy inference, checkpoints, the
+flushing of subnormal floats in updates."""
 
 from __future__ import annotations
 
@@ -24,10 +25,12 @@ from agents.ddpg import (
     ReplayBuffer,
     actor_loss,
     critic_loss,
+    flushed_subnormals,
     load_checkpoint,
     load_learner,
     save_checkpoint,
     soft_update,
+    subnormals_flushed,
     td_target,
 )
 from cosim.sensors import TorcsSensors, empty_opponents
@@ -193,6 +196,66 @@ def test_update_from_buffer() -> None:
         learner.observe(rng.standard_normal(5), rng.uniform(-1, 1, 2), 1.0, rng.standard_normal(5), False)
     assert learner.ready()
     assert np.isfinite(learner.update()["critic_loss"])
+
+
+TINY32 = float(torch.finfo(torch.float32).tiny)  # smallest normal float32
+
+
+def n_subnormal(t: torch.Tensor) -> int:
+    a = t.detach().abs()
+    return int(((a > 0) & (a < TINY32)).sum())
+
+
+def test_flushed_subnormals_is_scoped() -> None:
+    """Inside the block float32 arithmetic flushes subnormals; the thread's previous mode comes back after."""
+    x = torch.full((4,), 1e-38)
+    assert not subnormals_flushed() and n_subnormal(x * 0.01) == 4
+    with flushed_subnormals():
+        assert subnormals_flushed() and n_subnormal(x * 0.01) == 0
+        with flushed_subnormals():
+            pass
+        assert subnormals_flushed()  # an inner block restores the outer block's mode
+    assert not subnormals_flushed() and n_subnormal(x * 0.01) == 4
+    threads = torch.get_num_threads()
+    torch.set_num_threads(2)
+    try:
+        with flushed_subnormals():
+            assert torch.get_num_threads() == 1  # no torch worker thread runs (or starts) in the flushed mode
+        assert torch.get_num_threads() == 2
+    finally:
+        torch.set_num_threads(threads)
+    with flushed_subnormals(False):
+        assert not subnormals_flushed()
+    torch.set_flush_denormal(True)  # a caller's own setting survives the block
+    try:
+        with flushed_subnormals():
+            pass
+        assert subnormals_flushed()
+    finally:
+        torch.set_flush_denormal(False)
+    with pytest.raises(RuntimeError), flushed_subnormals():
+        raise RuntimeError("restored on errors too")
+    assert not subnormals_flushed()
+
+
+@pytest.mark.parametrize("flush", [True, False])
+def test_update_and_subnormal_weights(flush: bool) -> None:
+    """The mechanism of the slowdown: critic weights that read a dead ReLU unit get no gradient from the loss,
+    only the L2 decay, and stay subnormal under exact arithmetic; a flushing update leaves none. Either
+    way the thread's mode is unchanged after the update."""
+    learner = DDPG(small(), num_threads=2, flush_subnormals=flush)
+    rng = np.random.default_rng(0)
+    for _ in range(10):
+        learner.observe(rng.standard_normal(5), rng.uniform(-1, 1, 2), 1.0, rng.standard_normal(5), False)
+    with torch.no_grad():
+        learner.critic.fc1.weight[3].zero_()
+        learner.critic.fc1.bias[3] = -1.0  # unit 3 of the first layer never fires
+        learner.critic.fc2.weight[:, 3] = 3 * 1.4e-45  # the weights reading it: 3 units of the smallest subnormal
+    assert n_subnormal(learner.critic.fc2.weight) == 8
+    learner.update()
+    assert not subnormals_flushed() and torch.get_num_threads() == 2
+    left = sum(n_subnormal(p) for p in learner.critic.parameters())
+    assert (left == 0) if flush else (left == 8), left
 
 
 def test_checkpoint_round_trip(tmp_path: Path) -> None:

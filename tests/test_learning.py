@@ -4,6 +4,8 @@
 * :func:`test_shipped_policy_laps_oval`: the shipped policy's lap criteria on ``oval_empty``;
 * :func:`test_log_has_figure4_columns` and :func:`test_resume_continues_steps_and_log`: the training log
   and resuming;
+* :func:`test_training_is_deterministic`: a config and seed fix the log and the weights (with the learner's
+  subnormal flushing, the default);
 * :func:`test_restart_in_place_matches_full_reset`: the SUMO-restart-free episode reset used in training.
 """
 
@@ -14,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import torch
 
 from agents.ddpg import DDPG, load_checkpoint, load_learner
 from agents.train import LOG_NAME, TrainConfig, train
@@ -118,6 +121,33 @@ def test_resume_continues_steps_and_log(tmp_path: Path) -> None:
     assert win["step"].is_monotonic_increasing
     _l2, meta2 = load_learner(second.checkpoint)
     assert meta2.steps == 1200 and meta2.extra["wall_s"] >= meta.extra["wall_s"]
+
+
+WALL_CLOCK_COLUMNS = ("wall_s", "episode_wall_s", "updates_per_s", "env_steps_per_s", "learn_updates_per_s",
+                      "env_share", "learn_share")
+
+
+def test_training_is_deterministic(tmp_path: Path) -> None:
+    """Two runs of one config and seed: the same log rows (but the wall-clock columns) and the same learner
+    (networks, targets, Adam states), bit for bit."""
+    cfg = _small_cfg(1500, random_steps=300, learning_starts=200, eval_every=750)
+    a, b = train(cfg, tmp_path / "a"), train(cfg, tmp_path / "b")
+    logs = [pd.read_parquet(r.log_path).drop(columns=list(WALL_CLOCK_COLUMNS), errors="ignore") for r in (a, b)]
+    assert len(logs[0]) > 10 and (logs[0]["kind"] == "eval").sum() == 2
+    pd.testing.assert_frame_equal(logs[0], logs[1])
+    la, _ = load_learner(a.checkpoint)
+    lb, _ = load_learner(b.checkpoint)
+    assert la.updates == lb.updates == 1301
+    for net in ("actor", "critic", "actor_target", "critic_target"):
+        for (name, pa), pb in zip(getattr(la, net).state_dict().items(), getattr(lb, net).state_dict().values(),
+                                  strict=True):
+            assert torch.equal(pa, pb), (net, name)
+    for opt in ("actor_opt", "critic_opt"):
+        sa, sb = getattr(la, opt).state_dict()["state"], getattr(lb, opt).state_dict()["state"]
+        assert sa.keys() == sb.keys()
+        for k in sa:
+            for key in ("exp_avg", "exp_avg_sq", "step"):
+                assert torch.equal(sa[k][key], sb[k][key]), (opt, k, key)
 
 
 def test_restart_in_place_matches_full_reset() -> None:
