@@ -1,6 +1,7 @@
 """DDPG learning tests (marker ``learning``; run with ``pytest -m learning``) and checks of the shipped policy.
 
-* :func:`test_short_training_beats_untrained`: trains for a short budget and CAN fail (see its docstring);
+* :func:`test_short_training_beats_untrained`: trains for a short budget; fails for a learner that does not
+  learn (see its docstring);
 * :func:`test_shipped_policy_laps_oval`: the shipped policy's lap criteria on ``oval_empty``;
 * :func:`test_log_has_figure4_columns` and :func:`test_resume_continues_steps_and_log`: the training log
   and resuming;
@@ -59,21 +60,31 @@ def _small_cfg(steps: int, **kw) -> TrainConfig:  # noqa: ANN003
 
 
 def test_short_training_beats_untrained(tmp_path: Path) -> None:
-    """Budget: 15000 env steps (14000 updates, about 1.5-2.5 min here) on the oval from random starts, with
-    the shipped recipe (5000 exploration steps, tau 0.01, noise decaying over 50000 steps).
+    """Budget: 15000 env steps (14000 updates) on the oval from random starts, with the shipped recipe (5000
+    exploration steps, tau 0.01, noise decaying over 50000 steps) and a greedy evaluation every 2500 steps,
+    the best kept as ``best.pt`` (what ``cosim train`` does). Measured: 93 s on this shared 2-core machine
+    (load average 1-2); about 9 min with the exact-subnormal learner of before.
 
     The untrained actor (same seed, so the same initial weights) coasts with near-zero steer and accel; the
-    trained one must earn a mean greedy return (4 random starts, 40 s episodes) at least 1.5x the untrained
-    one's and at least 10 more (i.e. it keeps the car on the road and drives faster for longer).
+    run's best policy must earn a mean greedy return (4 random starts, none of them the evaluations' start,
+    40 s episodes) at least 2x the untrained one's and at least 15 more, i.e. it keeps the car on the road
+    and drives faster for longer. A learner whose actor never updates (``critic_warmup_updates`` = 1e9)
+    keeps the untrained actor and fails (measured: 9.02 against 9.02).
+
+    ``best.pt``, not the last policy: at 15000 steps DDPG's last policy is not yet stable. Seeds 0-3 with
+    this budget (subnormals flushed, the default), untrained 9.0-9.2: last policy 1.5, 156, 168, 135; best
+    53, 156, 168, 179.
     """
-    cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0)
+    cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0,
+                     eval_every=2500)
     untrained = DDPG(cfg.ddpg_config())
     base = float(np.mean(_greedy_returns(untrained.act)))
     res = train(cfg, tmp_path / "run")
-    policy, _meta = load_checkpoint(res.checkpoint)
+    assert res.best_checkpoint is not None
+    policy, _meta = load_checkpoint(res.best_checkpoint)
     trained = float(np.mean(_greedy_returns(lambda o: policy(o))))
-    print(f"untrained mean return {base:.2f}, trained {trained:.2f}")
-    assert trained >= 1.5 * base and trained >= base + 10.0, (base, trained)
+    print(f"untrained mean return {base:.2f}, trained (best.pt of step {res.best_eval['step']}) {trained:.2f}")
+    assert trained >= 2.0 * base and trained >= base + 15.0, (base, trained)
 
 
 def test_shipped_policy_laps_oval() -> None:
