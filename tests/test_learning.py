@@ -71,9 +71,9 @@ def test_short_training_beats_untrained(tmp_path: Path) -> None:
     and drives faster for longer. A learner whose actor never updates (``critic_warmup_updates`` = 1e9)
     keeps the untrained actor and fails (measured: 9.02 against 9.02).
 
-    ``best.pt``, not the last policy: at 15000 steps DDPG's last policy is not yet stable. Seeds 0-3 with
-    this budget (subnormals flushed, the default), untrained 9.0-9.2: last policy 1.5, 156, 168, 135; best
-    53, 156, 168, 179.
+    ``best.pt``, not the last policy: at 15000 steps DDPG's last policy is not yet stable. Seeds 0-5 with
+    this budget (subnormals flushed, the default), untrained 8.9-9.2: last policy 1.5, 156, 168, 135, 106,
+    43; best 53, 156, 168, 179, 106, 43 (the bar: about 24).
     """
     cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0,
                      eval_every=2500)
@@ -115,6 +115,17 @@ def test_log_has_figure4_columns(tmp_path: Path) -> None:
     assert meta.obs_layout == observation_layout()
     assert meta.steps == 800 and meta.training_track == "oval_empty" and meta.code_version
     assert meta.obs_normalisation["track"] == 200.0 and meta.hyperparameters["gamma"] == 0.99
+    assert meta.extra["train_config"]["exact_subnormals"] is False  # the arithmetic is recorded
+
+
+@pytest.mark.parametrize("flag", [[], ["--exact-subnormals"]])
+def test_cli_exact_subnormals_flag(flag: list[str]) -> None:
+    from agents.train import _train_config
+    from cosim.cli import build_parser
+
+    argv = ["train", "--out", "unused", *flag]
+    cfg = _train_config(build_parser(argv).parse_args(argv), {})
+    assert cfg.exact_subnormals is bool(flag)
 
 
 def test_resume_continues_steps_and_log(tmp_path: Path) -> None:
