@@ -29,10 +29,10 @@ Each save also writes the actor's numpy sidecar ``NAME.npz`` (:func:`agents.infe
 Subnormal floats (:func:`flushed_subnormals`): the critic's L2 weight decay, applied through Adam, shrinks the
 weights that get no gradient from the loss (the first layer's rows of dead ReLU units and the second layer's
 columns that read them) geometrically towards 0; in float32 they come to rest at a few units of the smallest
-subnormal (round-to-nearest of ``w * (1 - c)`` returns ``w``) instead of 0, as do Adam's first moments of
-zero-gradient weights (decay 0.9). After a few thousand updates of real training a third of the critic's
-second-layer weights are subnormal and every matmul touching them runs on the CPU's slow microcode path
-(a 64x400 @ 400x300 product: 27 ms against 0.1 ms). :meth:`DDPG.update` therefore runs with flush-to-zero
+subnormal (1.4e-45: once a step is below half a unit, round-to-nearest returns ``w``) instead of 0, as do
+Adam's first moments of zero-gradient weights (``0.9 * m``). After 6000 updates of real training 37 % of the
+critic's second-layer weights are subnormal, and every matmul reading them runs on the CPU's slow microcode
+path (a 64x400 @ 400x300 product: 27 ms against 0.1 ms): an update becomes 10-20x slower. :meth:`DDPG.update` therefore runs with flush-to-zero
 and denormals-are-zero by default (``flush_subnormals``); ``flush_subnormals=False`` is the exact IEEE path
 the shipped ``ddpg_oval.pt`` was trained with.
 """
