@@ -62,7 +62,7 @@ def _small_cfg(steps: int, **kw) -> TrainConfig:  # noqa: ANN003
 def test_short_training_beats_untrained(tmp_path: Path) -> None:
     """Budget: 15000 env steps (14000 updates) on the oval from random starts, with the shipped recipe (5000
     exploration steps, tau 0.01, noise decaying over 50000 steps) and a greedy evaluation every 2500 steps,
-    the best kept as ``best.pt`` (what ``cosim train`` does). Measured: 93 s on this shared 2-core machine
+    the best kept as ``best.pt`` (what ``cosim train`` does). Measured: 93-107 s on this shared 2-core machine
     (load average 1-2); about 9 min with the exact-subnormal learner of before.
 
     The untrained actor (same seed, so the same initial weights) coasts with near-zero steer and accel; the
