@@ -32,9 +32,9 @@ columns that read them) geometrically towards 0; in float32 they come to rest at
 subnormal (1.4e-45: once a step is below half a unit, round-to-nearest returns ``w``) instead of 0, as do
 Adam's first moments of zero-gradient weights (``0.9 * m``). After 6000 updates of real training 37 % of the
 critic's second-layer weights are subnormal, and every matmul reading them runs on the CPU's slow microcode
-path (a 64x400 @ 400x300 product: 27 ms against 0.1 ms): an update becomes 10-20x slower. :meth:`DDPG.update` therefore runs with flush-to-zero
-and denormals-are-zero by default (``flush_subnormals``); ``flush_subnormals=False`` is the exact IEEE path
-the shipped ``ddpg_oval.pt`` was trained with.
+path (a 64x400 @ 400x300 product: 27 ms against 0.1 ms): an update becomes 10-20x slower. :meth:`DDPG.update`
+therefore runs with flush-to-zero and denormals-are-zero by default (``flush_subnormals``);
+``flush_subnormals=False`` is the exact IEEE path the shipped ``ddpg_oval.pt`` was trained with.
 """
 
 from __future__ import annotations
