@@ -1,9 +1,12 @@
 """DDPG learning tests (marker ``learning``; run with ``pytest -m learning``) and checks of the shipped policy.
 
-* :func:`test_short_training_beats_untrained`: trains for a short budget and CAN fail (see its docstring);
+* :func:`test_short_training_beats_untrained`: trains for a short budget; fails for a learner that does not
+  learn (see its docstring);
 * :func:`test_shipped_policy_laps_oval`: the shipped policy's lap criteria on ``oval_empty``;
 * :func:`test_log_has_figure4_columns` and :func:`test_resume_continues_steps_and_log`: the training log
   and resuming;
+* :func:`test_training_is_deterministic`: a config and seed fix the log and the weights (with the learner's
+  subnormal flushing, the default);
 * :func:`test_restart_in_place_matches_full_reset`: the SUMO-restart-free episode reset used in training.
 """
 
@@ -14,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import torch
 
 from agents.ddpg import DDPG, load_checkpoint, load_learner
 from agents.train import LOG_NAME, TrainConfig, train
@@ -56,21 +60,31 @@ def _small_cfg(steps: int, **kw) -> TrainConfig:  # noqa: ANN003
 
 
 def test_short_training_beats_untrained(tmp_path: Path) -> None:
-    """Budget: 15000 env steps (14000 updates, about 1.5-2.5 min here) on the oval from random starts, with
-    the shipped recipe (5000 exploration steps, tau 0.01, noise decaying over 50000 steps).
+    """Budget: 15000 env steps (14000 updates) on the oval from random starts, with the shipped recipe (5000
+    exploration steps, tau 0.01, noise decaying over 50000 steps) and a greedy evaluation every 2500 steps,
+    the best kept as ``best.pt`` (what ``cosim train`` does). Measured: 93-107 s on this shared 2-core machine
+    (load average 1-2); about 9 min with the exact-subnormal learner of before.
 
     The untrained actor (same seed, so the same initial weights) coasts with near-zero steer and accel; the
-    trained one must earn a mean greedy return (4 random starts, 40 s episodes) at least 1.5x the untrained
-    one's and at least 10 more (i.e. it keeps the car on the road and drives faster for longer).
+    run's best policy must earn a mean greedy return (4 random starts, none of them the evaluations' start,
+    40 s episodes) at least 2x the untrained one's and at least 15 more, i.e. it keeps the car on the road
+    and drives faster for longer. A learner whose actor never updates (``critic_warmup_updates`` = 1e9)
+    keeps the untrained actor and fails (measured: 9.02 against 9.02).
+
+    ``best.pt``, not the last policy: at 15000 steps DDPG's last policy is not yet stable. Seeds 0-5 with
+    this budget (subnormals flushed, the default), untrained 8.9-9.2: last policy 1.5, 156, 168, 135, 106,
+    43; best 53, 156, 168, 179, 106, 43 (the bar: about 24).
     """
-    cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0)
+    cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0,
+                     eval_every=2500)
     untrained = DDPG(cfg.ddpg_config())
     base = float(np.mean(_greedy_returns(untrained.act)))
     res = train(cfg, tmp_path / "run")
-    policy, _meta = load_checkpoint(res.checkpoint)
+    assert res.best_checkpoint is not None
+    policy, _meta = load_checkpoint(res.best_checkpoint)
     trained = float(np.mean(_greedy_returns(lambda o: policy(o))))
-    print(f"untrained mean return {base:.2f}, trained {trained:.2f}")
-    assert trained >= 1.5 * base and trained >= base + 10.0, (base, trained)
+    print(f"untrained mean return {base:.2f}, trained (best.pt of step {res.best_eval['step']}) {trained:.2f}")
+    assert trained >= 2.0 * base and trained >= base + 15.0, (base, trained)
 
 
 def test_shipped_policy_laps_oval() -> None:
@@ -101,6 +115,17 @@ def test_log_has_figure4_columns(tmp_path: Path) -> None:
     assert meta.obs_layout == observation_layout()
     assert meta.steps == 800 and meta.training_track == "oval_empty" and meta.code_version
     assert meta.obs_normalisation["track"] == 200.0 and meta.hyperparameters["gamma"] == 0.99
+    assert meta.extra["train_config"]["exact_subnormals"] is False  # the arithmetic is recorded
+
+
+@pytest.mark.parametrize("flag", [[], ["--exact-subnormals"]])
+def test_cli_exact_subnormals_flag(flag: list[str]) -> None:
+    from agents.train import _train_config
+    from cosim.cli import build_parser
+
+    argv = ["train", "--out", "unused", *flag]
+    cfg = _train_config(build_parser(argv).parse_args(argv), {})
+    assert cfg.exact_subnormals is bool(flag)
 
 
 def test_resume_continues_steps_and_log(tmp_path: Path) -> None:
@@ -118,6 +143,33 @@ def test_resume_continues_steps_and_log(tmp_path: Path) -> None:
     assert win["step"].is_monotonic_increasing
     _l2, meta2 = load_learner(second.checkpoint)
     assert meta2.steps == 1200 and meta2.extra["wall_s"] >= meta.extra["wall_s"]
+
+
+WALL_CLOCK_COLUMNS = ("wall_s", "episode_wall_s", "updates_per_s", "env_steps_per_s", "learn_updates_per_s",
+                      "env_share", "learn_share")
+
+
+def test_training_is_deterministic(tmp_path: Path) -> None:
+    """Two runs of one config and seed: the same log rows (but the wall-clock columns) and the same learner
+    (networks, targets, Adam states), bit for bit."""
+    cfg = _small_cfg(1500, random_steps=300, learning_starts=200, eval_every=750)
+    a, b = train(cfg, tmp_path / "a"), train(cfg, tmp_path / "b")
+    logs = [pd.read_parquet(r.log_path).drop(columns=list(WALL_CLOCK_COLUMNS), errors="ignore") for r in (a, b)]
+    assert len(logs[0]) > 10 and (logs[0]["kind"] == "eval").sum() == 2
+    pd.testing.assert_frame_equal(logs[0], logs[1])
+    la, _ = load_learner(a.checkpoint)
+    lb, _ = load_learner(b.checkpoint)
+    assert la.updates == lb.updates == 1301
+    for net in ("actor", "critic", "actor_target", "critic_target"):
+        for (name, pa), pb in zip(getattr(la, net).state_dict().items(), getattr(lb, net).state_dict().values(),
+                                  strict=True):
+            assert torch.equal(pa, pb), (net, name)
+    for opt in ("actor_opt", "critic_opt"):
+        sa, sb = getattr(la, opt).state_dict()["state"], getattr(lb, opt).state_dict()["state"]
+        assert sa.keys() == sb.keys()
+        for k in sa:
+            for key in ("exp_avg", "exp_avg_sq", "step"):
+                assert torch.equal(sa[k][key], sb[k][key]), (opt, k, key)
 
 
 def test_restart_in_place_matches_full_reset() -> None:
