@@ -575,7 +575,6 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
     explore.reset()
     t_env += time.perf_counter() - t0
     ep_ret, ep_len, ep_t0 = 0.0, 0, wall()
-    eval_due = False
     out_of_time = False
     try:
         while step < cfg.steps and not out_of_time:
@@ -611,9 +610,12 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 dt = time.perf_counter() - t0
                 t_learn += dt
                 win["learn"] += dt
-            if cfg.eval_every and step % cfg.eval_every == 0:
-                eval_due = True
-            # episode end (libsumo runs one simulation per process: evaluations wait for an episode's end)
+            # greedy evaluation, side-effect free: the training env (its SUMO, its episode) is left as it is,
+            # the evaluation's own SUMO runs over TraCI beside it (libsumo holds one simulation per process).
+            # The last step's evaluation is the final one below.
+            if cfg.eval_every and step % cfg.eval_every == 0 and step < cfg.steps:
+                run_eval()
+            # episode end
             if terminated or truncated:
                 rows.append({"kind": "episode", "step": step, "wall_s": wall(), "updates": learner.updates,
                              "episode": episode, "track": env_track, "return": ep_ret, "length": ep_len, "laps": float(info["laps"]),
@@ -624,10 +626,6 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 out_of_time = cfg.max_wall_s > 0 and wall() >= cfg.max_wall_s
                 if out_of_time:
                     break
-                if eval_due:
-                    env.close()
-                    run_eval()
-                    eval_due = False
                 t0 = time.perf_counter()
                 obs, _info = env_for(episode).reset(seed=_episode_seed(cfg.seed, episode))
                 explore.reset()

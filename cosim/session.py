@@ -16,9 +16,12 @@ wrapped in :class:`SumoError` with the scenario's name and a readable reason.
 from __future__ import annotations
 
 import bisect
+import contextlib
+import io
 import itertools
 import math
 import os
+import subprocess
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -97,6 +100,31 @@ _labels = itertools.count()
 def libsumo_in_use() -> bool:
     """True when a session of this process holds the libsumo simulation."""
     return _libsumo_owner is not None and _libsumo_owner.running
+
+
+def _traci_connection(traci: ModuleType, cmd: list[str], label: str) -> Any:
+    """Start ``cmd`` as a TraCI server on a free port and connect to it, polling every 10 ms (60 s at most).
+
+    ``traci.start`` sleeps a whole second before its first retry (SUMO is rarely listening yet when it first
+    tries), which made every TraCI start (sumo-gui, an env beside a libsumo one, a greedy evaluation during
+    training) cost a second; its "Retrying" lines are not printed here. A port taken in between is retried
+    on another one, as ``traci.start`` does.
+    """
+    for attempt in range(3):
+        port = sumolib.miscutils.getFreeSocketPort()
+        proc = subprocess.Popen([*cmd, "--remote-port", str(port)])
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):
+                return traci.connect(port, numRetries=6000, proc=proc, waitBetweenRetries=0.01, label=label)
+        except traci.TraCIException:  # SUMO exited (e.g. the port was taken)
+            proc.wait()
+            if attempt == 2:
+                raise
+        except BaseException:
+            proc.kill()
+            proc.wait()
+            raise
+    raise AssertionError("unreachable")
 
 
 def _sumo_module(backend: str) -> ModuleType:
@@ -230,9 +258,7 @@ class SumoSession:
         self._constants = mod.constants
         try:
             if self.backend == "traci":
-                label = f"cosim-{os.getpid()}-{next(_labels)}"
-                mod.start(self._command(routes), label=label)
-                self.ts = mod.getConnection(label)
+                self.ts = _traci_connection(mod, self._command(routes), f"cosim-{os.getpid()}-{next(_labels)}")
             else:
                 mod.start(self._command(routes))
                 self.ts = mod

@@ -149,17 +149,11 @@ WALL_CLOCK_COLUMNS = ("wall_s", "episode_wall_s", "updates_per_s", "env_steps_pe
                       "env_share", "learn_share")
 
 
-def test_training_is_deterministic(tmp_path: Path) -> None:
-    """Two runs of one config and seed: the same log rows (but the wall-clock columns) and the same learner
-    (networks, targets, Adam states), bit for bit."""
-    cfg = _small_cfg(1500, random_steps=300, learning_starts=200, eval_every=750)
-    a, b = train(cfg, tmp_path / "a"), train(cfg, tmp_path / "b")
-    logs = [pd.read_parquet(r.log_path).drop(columns=list(WALL_CLOCK_COLUMNS), errors="ignore") for r in (a, b)]
-    assert len(logs[0]) > 10 and (logs[0]["kind"] == "eval").sum() == 2
-    pd.testing.assert_frame_equal(logs[0], logs[1])
-    la, _ = load_learner(a.checkpoint)
-    lb, _ = load_learner(b.checkpoint)
-    assert la.updates == lb.updates == 1301
+def assert_same_learner(a: Path, b: Path) -> None:
+    """The learners of two checkpoints are equal bit for bit: networks, targets, Adam states, update count."""
+    la, _ = load_learner(a)
+    lb, _ = load_learner(b)
+    assert la.updates == lb.updates
     for net in ("actor", "critic", "actor_target", "critic_target"):
         for (name, pa), pb in zip(getattr(la, net).state_dict().items(), getattr(lb, net).state_dict().values(),
                                   strict=True):
@@ -170,6 +164,49 @@ def test_training_is_deterministic(tmp_path: Path) -> None:
         for k in sa:
             for key in ("exp_avg", "exp_avg_sq", "step"):
                 assert torch.equal(sa[k][key], sb[k][key]), (opt, k, key)
+
+
+def training_rows(log_path: Path) -> pd.DataFrame:
+    """A training log's episode and window rows without the wall-clock columns (what evaluation must not change)."""
+    log = pd.read_parquet(log_path)
+    log = log[log["kind"].isin(["episode", "window"])].drop(columns=list(WALL_CLOCK_COLUMNS), errors="ignore")
+    return log.dropna(axis=1, how="all").reset_index(drop=True)
+
+
+def test_training_is_deterministic(tmp_path: Path) -> None:
+    """Two runs of one config and seed: the same log rows (but the wall-clock columns) and the same learner
+    (networks, targets, Adam states), bit for bit."""
+    cfg = _small_cfg(1500, random_steps=300, learning_starts=200, eval_every=750)
+    a, b = train(cfg, tmp_path / "a"), train(cfg, tmp_path / "b")
+    logs = [pd.read_parquet(r.log_path).drop(columns=list(WALL_CLOCK_COLUMNS), errors="ignore") for r in (a, b)]
+    assert len(logs[0]) > 10 and (logs[0]["kind"] == "eval").sum() == 2
+    pd.testing.assert_frame_equal(logs[0], logs[1])
+    assert load_learner(a.checkpoint)[0].updates == 1301
+    assert_same_learner(a.checkpoint, b.checkpoint)
+
+
+def test_evaluation_leaves_training_unchanged(tmp_path: Path) -> None:
+    """One seed, evaluated never, every 200 or every 700 steps: the same training rows (episodes, update
+    windows) and the same final learner, bit for bit. Evaluations run in their own SUMO while the training
+    env's simulation and episode go on untouched.
+
+    Brake blocks are frequent here (``brake_prob`` 0.2) so that many episodes end by no progress right at the
+    5 s warm-up: there the episode clock (SUMO time since the episode began, in floats) decided the episode's
+    length by its last bit, and it depended on how long the training SUMO had run. An evaluation used to close
+    the training SUMO (libsumo holds one simulation per process) and the next episode started a new one at
+    t = 0. Measured on that code: episode 12 (after the evaluation at step 400) ended one step sooner with
+    evaluations every 200 steps (50 steps, not 51), and the runs parted from there.
+    """
+    runs = {e: train(_small_cfg(1500, random_steps=700, learning_starts=300, brake_prob=0.2, eval_every=e,
+                                eval_duration_s=5.0), tmp_path / f"every{e}")
+            for e in (0, 200, 700)}
+    ref = training_rows(runs[0].log_path)
+    assert (ref["kind"] == "episode").sum() > 50 and (ref["termination"] == "no_progress").sum() >= 5
+    for e in (200, 700):
+        log = pd.read_parquet(runs[e].log_path)
+        assert (log["kind"] == "eval").sum() == 1500 // e + (1500 % e > 0), e  # the last one at the end
+        pd.testing.assert_frame_equal(training_rows(runs[e].log_path), ref)
+        assert_same_learner(runs[e].checkpoint, runs[0].checkpoint)
 
 
 def test_restart_in_place_matches_full_reset() -> None:
@@ -189,3 +226,21 @@ def test_restart_in_place_matches_full_reset() -> None:
         fresh.close()
     np.testing.assert_array_equal(o1, o2)
     np.testing.assert_array_equal(np.array(t1), np.array(t2))
+
+
+def test_evaluation_across_tracks_leaves_training_unchanged(tmp_path: Path) -> None:
+    """The same with a training set and a held-out set (``run_set_eval``, laps cut at ``eval_laps``), over a
+    resume: 800 steps, then resumed to 1500, evaluated never or every 150 steps. Before the fix the runs
+    parted at episode 9 (step 434, one step shorter after the evaluation at step 300)."""
+    def run(eval_every: int) -> Path:
+        kw = dict(tracks="oval_empty", heldout="gen:100000", eval_train_tracks=1, eval_laps=0.2, random_steps=700,
+                  learning_starts=300, brake_prob=0.2, eps_decay_steps=1500, eval_every=eval_every)
+        first = train(_small_cfg(800, **kw), tmp_path / f"every{eval_every}a")
+        return train(_small_cfg(1500, **kw), tmp_path / f"every{eval_every}", resume=first.checkpoint).checkpoint
+
+    plain, evaluated = run(0), run(150)
+    log = pd.read_parquet(evaluated.parent / LOG_NAME)
+    assert set(log.loc[log["kind"] == "eval_set", "set"]) == {"train", "heldout"}
+    assert (log["kind"] == "eval_set").sum() == 2 * (9 + 2)  # steps 150-1350, and each segment's end (800, 1500)
+    pd.testing.assert_frame_equal(training_rows(evaluated.parent / LOG_NAME), training_rows(plain.parent / LOG_NAME))
+    assert_same_learner(evaluated, plain)
