@@ -11,7 +11,10 @@ The learner (:mod:`agents.ddpg`) keeps the paper's hyperparameters (400-300 MLPs
    holds ``learning_starts`` transitions;
 5. every ``eval_every`` steps drive one greedy episode (no noise) on the training track from its
    scenario start and record laps, off-road and mean speed; the first time the policy completes a lap
-   without leaving the road, the training wall time is recorded (``first_clean_lap_wall_s``);
+   without leaving the road, the training wall time is recorded (``first_clean_lap_wall_s``). The
+   evaluation has its own SUMO (over TraCI, libsumo holding the training one) and leaves the training env,
+   its simulation and its episode in progress untouched: a seed gives the same training whether and however
+   often it is evaluated;
 6. checkpoint (learner, atomically) every ``checkpoint_every`` steps and at the end; the best greedy
    evaluation so far is kept as ``best.pt``.
 
@@ -257,7 +260,8 @@ def evaluate(learner_or_policy: Any, track: str | Scenario, seed: int = 0, durat
 
     ``clean_lap``: at least one lap was completed before the car first left the road (an off-road ends the
     episode, so ``laps >= 1`` at the end means the first lap was clean). ``max_laps`` > 0 ends the episode
-    once that many laps are done (``eval_termination`` "laps").
+    once that many laps are done (``eval_termination`` "laps"). The episode has its own SUMO: over TraCI
+    when this process's libsumo is taken (during training: by the training env, which it leaves untouched).
     """
     env = LoopTrackEnv(track, random_start=False)
     if duration_s > 0:
