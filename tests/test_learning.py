@@ -72,8 +72,9 @@ def test_short_training_beats_untrained(tmp_path: Path) -> None:
     keeps the untrained actor and fails (measured: 9.02 against 9.02).
 
     ``best.pt``, not the last policy: at 15000 steps DDPG's last policy is not yet stable. Seeds 0-5 with
-    this budget (subnormals flushed, the default), untrained 8.9-9.2: last policy 1.5, 156, 168, 135, 106,
-    43; best 53, 156, 168, 179, 106, 43 (the bar: about 24).
+    this budget (subnormals flushed, the default; the training is that of a run without evaluations),
+    untrained 8.9-9.3: last policy 1.5, 159, 168, 135, 106, 43; best 55, 166, 168, 139, 106, 43 (the bar:
+    about 24).
     """
     cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0,
                      eval_every=2500)
