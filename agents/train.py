@@ -11,7 +11,10 @@ The learner (:mod:`agents.ddpg`) keeps the paper's hyperparameters (400-300 MLPs
    holds ``learning_starts`` transitions;
 5. every ``eval_every`` steps drive one greedy episode (no noise) on the training track from its
    scenario start and record laps, off-road and mean speed; the first time the policy completes a lap
-   without leaving the road, the training wall time is recorded (``first_clean_lap_wall_s``);
+   without leaving the road, the training wall time is recorded (``first_clean_lap_wall_s``). The
+   evaluation has its own SUMO (over TraCI, libsumo holding the training one) and leaves the training env,
+   its simulation and its episode in progress untouched: a seed gives the same training whether and however
+   often it is evaluated;
 6. checkpoint (learner, atomically) every ``checkpoint_every`` steps and at the end; the best greedy
    evaluation so far is kept as ``best.pt``.
 
@@ -257,7 +260,8 @@ def evaluate(learner_or_policy: Any, track: str | Scenario, seed: int = 0, durat
 
     ``clean_lap``: at least one lap was completed before the car first left the road (an off-road ends the
     episode, so ``laps >= 1`` at the end means the first lap was clean). ``max_laps`` > 0 ends the episode
-    once that many laps are done (``eval_termination`` "laps").
+    once that many laps are done (``eval_termination`` "laps"). The episode has its own SUMO: over TraCI
+    when this process's libsumo is taken (during training: by the training env, which it leaves untouched).
     """
     env = LoopTrackEnv(track, random_start=False)
     if duration_s > 0:
@@ -575,7 +579,6 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
     explore.reset()
     t_env += time.perf_counter() - t0
     ep_ret, ep_len, ep_t0 = 0.0, 0, wall()
-    eval_due = False
     out_of_time = False
     try:
         while step < cfg.steps and not out_of_time:
@@ -611,9 +614,12 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 dt = time.perf_counter() - t0
                 t_learn += dt
                 win["learn"] += dt
-            if cfg.eval_every and step % cfg.eval_every == 0:
-                eval_due = True
-            # episode end (libsumo runs one simulation per process: evaluations wait for an episode's end)
+            # greedy evaluation, side-effect free: the training env (its SUMO, its episode) is left as it is,
+            # the evaluation's own SUMO runs over TraCI beside it (libsumo holds one simulation per process).
+            # The last step's evaluation is the final one below.
+            if cfg.eval_every and step % cfg.eval_every == 0 and step < cfg.steps:
+                run_eval()
+            # episode end
             if terminated or truncated:
                 rows.append({"kind": "episode", "step": step, "wall_s": wall(), "updates": learner.updates,
                              "episode": episode, "track": env_track, "return": ep_ret, "length": ep_len, "laps": float(info["laps"]),
@@ -624,10 +630,6 @@ def train(cfg: TrainConfig, out: Path, resume: Path | None = None) -> TrainResul
                 out_of_time = cfg.max_wall_s > 0 and wall() >= cfg.max_wall_s
                 if out_of_time:
                     break
-                if eval_due:
-                    env.close()
-                    run_eval()
-                    eval_due = False
                 t0 = time.perf_counter()
                 obs, _info = env_for(episode).reset(seed=_episode_seed(cfg.seed, episode))
                 explore.reset()
