@@ -73,6 +73,12 @@ def set_num_threads(n: int) -> None:
 _TINY = sys.float_info.min  # smallest normal double; a variable, so that the probe below is not constant-folded
 
 
+def count_subnormal(t: torch.Tensor) -> int:
+    """Entries of ``t`` that are subnormal in its dtype (non-zero and below the smallest normal magnitude)."""
+    a = t.detach().abs()
+    return int(((a > 0) & (a < torch.finfo(t.dtype).tiny)).sum())
+
+
 def subnormals_flushed() -> bool:
     """Whether this thread's CPU floating-point mode flushes subnormals to 0 (probed: tiny * 0.5 == 0)."""
     return _TINY * 0.5 == 0.0

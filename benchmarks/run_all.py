@@ -446,6 +446,7 @@ def section_ddpg(res: Results, cfg: Settings, before_rev: str | None = None) -> 
     import torch
 
     from agents.ddpg import DDPG, DDPGConfig
+    from benchmarks.train_speed import calls_per_s
 
     threads_before = torch.get_num_threads()
     torch.set_num_threads(1)  # training's setting (agents.train: num_threads = 1)
@@ -482,23 +483,17 @@ def section_ddpg(res: Results, cfg: Settings, before_rev: str | None = None) -> 
                 torch.mm(a, b, out=c)
             return 2.0 * m * k * nn * calls / (time.perf_counter() - t0)
 
-        def block(fn, k: int) -> float:
-            t0 = time.perf_counter()
-            for _ in range(k):
-                fn()
-            return k / (time.perf_counter() - t0)
-
         k = cfg.ddpg_updates
-        block(learner.update, 20)
-        block(plain.update, 20)
+        calls_per_s(learner.update, 20)
+        calls_per_s(plain.update, 20)
         if before is not None:
-            block(before.update, 20)
+            calls_per_s(before.update, 20)
         ups_l, ups_p, ups_b, mm_small, mm_big = [], [], [], [], []
         for _ in range(cfg.ddpg_repeats):
-            ups_l.append(block(learner.update, k))
-            ups_p.append(block(plain.update, k))
+            ups_l.append(calls_per_s(learner.update, k))
+            ups_p.append(calls_per_s(plain.update, k))
             if before is not None:
-                ups_b.append(block(before.update, k))
+                ups_b.append(calls_per_s(before.update, k))
             mm_small.append(mm_rate(dcfg.batch_size, dcfg.hidden[0], dcfg.hidden[1], 300))
             mm_big.append(mm_rate(1024, 1024, 1024, 4))
     finally:

@@ -32,12 +32,10 @@ from typing import Any
 import pandas as pd
 import torch
 
-from agents.ddpg import DDPG, load_learner
+from agents.ddpg import DDPG, count_subnormal, load_learner
 from agents.train import FINAL_NAME, LOG_NAME, TrainConfig, train
 from cosim.env import LoopTrackEnv
 from cosim.observation import observation_layout
-
-TINY32 = float(torch.finfo(torch.float32).tiny)
 
 
 def recipe(steps: int, exact: bool, seed: int = 0) -> TrainConfig:
@@ -49,10 +47,7 @@ def recipe(steps: int, exact: bool, seed: int = 0) -> TrainConfig:
 
 def subnormal_counts(learner: DDPG) -> dict[str, int]:
     """Subnormal entries of the weights and Adam moments of the actor and the critic."""
-    def n(t: torch.Tensor) -> int:
-        a = t.detach().abs()
-        return int(((a > 0) & (a < TINY32)).sum())
-
+    n = count_subnormal
     out = {}
     for name, net, opt in (("actor", learner.actor, learner.actor_opt), ("critic", learner.critic, learner.critic_opt)):
         out[f"{name}_weights"] = sum(n(p) for p in net.parameters())
@@ -80,7 +75,7 @@ def fill_buffer(learner: DDPG, n: int, seed: int = 0) -> None:
         env.close()
 
 
-def block(fn: Any, k: int) -> float:
+def calls_per_s(fn: Any, k: int) -> float:
     """Calls per second of ``fn`` over ``k`` calls."""
     t0 = time.perf_counter()
     for _ in range(k):
@@ -110,10 +105,10 @@ def measure(train_steps: int = 5000, updates: int = 200, repeats: int = 3, seed:
         rates: dict[str, list[float]] = {"exact": [], "flushed": [], "fresh": []}
         learners = {"exact": exact, "flushed": flushed, "fresh": fresh}
         for lr in learners.values():
-            block(lr.update, 10)
+            calls_per_s(lr.update, 10)
         for _ in range(repeats):
             for name, lr in learners.items():
-                rates[name].append(block(lr.update, updates))
+                rates[name].append(calls_per_s(lr.update, updates))
     finally:
         torch.set_num_threads(threads)
     med = {k: median(v) for k, v in rates.items()}

@@ -24,6 +24,7 @@ from agents.ddpg import (
     OrnsteinUhlenbeckNoise,
     ReplayBuffer,
     actor_loss,
+    count_subnormal,
     critic_loss,
     flushed_subnormals,
     load_checkpoint,
@@ -198,24 +199,16 @@ def test_update_from_buffer() -> None:
     assert np.isfinite(learner.update()["critic_loss"])
 
 
-TINY32 = float(torch.finfo(torch.float32).tiny)  # smallest normal float32
-
-
-def n_subnormal(t: torch.Tensor) -> int:
-    a = t.detach().abs()
-    return int(((a > 0) & (a < TINY32)).sum())
-
-
 def test_flushed_subnormals_is_scoped() -> None:
     """Inside the block float32 arithmetic flushes subnormals; the thread's previous mode comes back after."""
     x = torch.full((4,), 1e-38)
-    assert not subnormals_flushed() and n_subnormal(x * 0.01) == 4
+    assert not subnormals_flushed() and count_subnormal(x * 0.01) == 4
     with flushed_subnormals():
-        assert subnormals_flushed() and n_subnormal(x * 0.01) == 0
+        assert subnormals_flushed() and count_subnormal(x * 0.01) == 0
         with flushed_subnormals():
             pass
         assert subnormals_flushed()  # an inner block restores the outer block's mode
-    assert not subnormals_flushed() and n_subnormal(x * 0.01) == 4
+    assert not subnormals_flushed() and count_subnormal(x * 0.01) == 4
     threads = torch.get_num_threads()
     torch.set_num_threads(2)
     try:
@@ -251,10 +244,10 @@ def test_update_and_subnormal_weights(flush: bool) -> None:
         learner.critic.fc1.weight[3].zero_()
         learner.critic.fc1.bias[3] = -1.0  # unit 3 of the first layer never fires
         learner.critic.fc2.weight[:, 3] = 3 * 1.4e-45  # the weights reading it: 3 units of the smallest subnormal
-    assert n_subnormal(learner.critic.fc2.weight) == 8
+    assert count_subnormal(learner.critic.fc2.weight) == 8
     learner.update()
     assert not subnormals_flushed() and torch.get_num_threads() == 2
-    left = sum(n_subnormal(p) for p in learner.critic.parameters())
+    left = sum(count_subnormal(p) for p in learner.critic.parameters())
     assert (left == 0) if flush else (left == 8), left
 
 
