@@ -158,9 +158,12 @@ def params_from_dict(data: dict[str, Any], source: str) -> SafetyParams:
     for k in prof:
         if k not in pknown:
             raise PresetError(f"{source}: params.profile.{k}: unknown parameter")
+    def number(v: Any) -> Any:  # TOML integers become floats; anything else goes to the fields' own checks
+        return float(v) if isinstance(v, int) and not isinstance(v, bool) else v
+
     try:
-        return SafetyParams(**{k: float(v) for k, v in flat.items()},
-                            profile=replace(FUSION_SAFE_PROFILE, **{k: float(v) for k, v in prof.items()}))
+        return SafetyParams(**{k: number(v) for k, v in flat.items()},
+                            profile=replace(FUSION_SAFE_PROFILE, **{k: number(v) for k, v in prof.items()}))
     except (TypeError, ValueError) as exc:
         raise PresetError(f"{source}: params: {exc}") from None
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -241,6 +242,14 @@ def test_preset_round_trip_and_errors(tmp_path: Path) -> None:
     path.write_text('name = "y"\n[params]\nalpha = 0.9\n')
     with pytest.raises(PresetError, match="sum to 1"):
         load_preset(path)
+    path.write_text('name = "y"\n[params]\nlane_hold_s = 3\n[params.profile]\nstep_m = 2\n')  # TOML integers
+    assert load_preset(path)[2] == replace(DEFAULT_SAFETY, lane_hold_s=3.0,
+                                           profile=replace(DEFAULT_SAFETY.profile, step_m=2.0))
+    for bad, field in (("lane_hold_s = true", "SafetyParams.lane_hold_s"), ('lane_hold_s = "3"', "SafetyParams.lane_hold_s"),
+                       ('[params.profile]\nstep_m = true', "SpeedProfileParams.step_m")):
+        path.write_text(f'name = "y"\n[params]\n{bad}\n')
+        with pytest.raises(PresetError, match=f"params: {field} must be a finite number"):
+            load_preset(path)
 
 
 # ------------------------------------------------------------------------------------------ on real SUMO
