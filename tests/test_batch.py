@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -201,11 +202,11 @@ def test_killed_batch_resumes_without_rerunning_or_losing_runs(tmp_path: Path, s
     assert rerun == {Job(SCN, "tracking", s).run_id for s in range(6)} - set(before)
 
 
-def test_ray_backend_gives_the_local_summary(batch: tuple[Path, pd.DataFrame, list[Job]], tmp_path: Path) -> None:
-    pytest.importorskip("ray")
+def test_ray_backend_gives_the_local_summary(batch: tuple[Path, pd.DataFrame, list[Job]], tmp_path: Path,
+                                              ray_batch: Callable[..., pd.DataFrame]) -> None:
     _, local, _ = batch
     jobs = [*_normal_jobs(), Job(SCN, "tracking", 7, DUR, name=SCN, fault="kill")]
-    ray_summary = run_batch(jobs, tmp_path, workers=2, backend="ray", progress=False, timeout_s=60)
+    ray_summary = ray_batch(jobs, tmp_path, workers=2, timeout_s=60)
     assert len(ray_summary) == 5
     failed = ray_summary[ray_summary["seed"] == 7].iloc[0]
     assert failed["status"] == "failed" and failed["error"], failed["error"]

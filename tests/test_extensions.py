@@ -12,6 +12,7 @@ import re
 import subprocess
 import sys
 import textwrap
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -77,7 +78,8 @@ def make_cautious(ctx: ControllerContext) -> CautiousTracking:
     return CautiousTracking(ctx)
 
 
-def test_a_controller_registered_outside_the_package_runs_in_batch_workers_and_on_ray(tmp_path: Path) -> None:
+def test_a_controller_registered_outside_the_package_runs_in_batch_workers_and_on_ray(tmp_path: Path,
+                                                                                     ray_batch: Callable[..., pd.DataFrame]) -> None:
     src = controller_source("test_cautious_tracking")
     assert src is not None and src.module.endswith("test_extensions")  # what the workers import
     assert controller_source("fusion") is None  # built-ins need nothing
@@ -90,8 +92,7 @@ def test_a_controller_registered_outside_the_package_runs_in_batch_workers_and_o
     plain = res.trace(SCN, "tracking", 0)
     assert plain["accel"].max() > CAP  # so the cap did something
 
-    pytest.importorskip("ray")
-    ray = run_batch(jobs[:2], tmp_path / "ray", workers=1, backend="ray", progress=False, timeout_s=300)
+    ray = ray_batch(jobs[:2], tmp_path / "ray", workers=1, timeout_s=300)
     assert set(ray["status"]) == {"ok"}, ray[["controller", "status", "error"]]
     key = ["controller", "seed"]
     a = local[local["controller"] == "test_cautious_tracking"].sort_values(key).reset_index(drop=True)

@@ -9,11 +9,10 @@ import signal
 import subprocess
 import sys
 import uuid
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pandas as pd
-import pytest
 
 from cosim.batch import make_jobs, run_batch
 from cosim.runner import run_episode
@@ -96,11 +95,10 @@ def test_disk_full_mid_batch_stops_with_a_clear_message_and_resume_completes(tmp
             assert (out / "runs" / n / "summary.parquet").stat().st_mtime_ns == mt, f"{n} was rerun"
 
 
-def test_traces_identical_across_backends_and_after_resume(tmp_path: Path) -> None:
-    pytest.importorskip("ray")
+def test_traces_identical_across_backends_and_after_resume(tmp_path: Path, ray_batch: Callable[..., pd.DataFrame]) -> None:
     jobs = make_jobs([SCN], ["apf_tracking"], [0, 1], duration_s=20.0)
     run_batch(jobs, tmp_path / "local", workers=2, progress=False)
-    run_batch(jobs, tmp_path / "ray", workers=2, backend="ray", progress=False)
+    ray_batch(jobs, tmp_path / "ray", workers=2)
     # a resumed batch: the first run's result is removed, the second kept, then --resume
     resumed = tmp_path / "resumed"
     run_batch(jobs, resumed, workers=2, progress=False)

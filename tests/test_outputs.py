@@ -14,10 +14,10 @@ import os
 import shutil
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import pandas as pd
-import pytest
 
 from cosim.batch import make_jobs, run_batch, run_dir
 from cosim.batch.jobs import job_inputs
@@ -154,10 +154,9 @@ def test_a_scenario_changed_mid_batch_is_an_error_run_and_resume_keeps_it(tmp_pa
     assert (run_dir(out, jobs[0]) / "summary.parquet").stat().st_mtime_ns == mt
 
 
-def test_ray_jobs_carry_their_inputs(tmp_path: Path) -> None:
+def test_ray_jobs_carry_their_inputs(tmp_path: Path, ray_batch: Callable[..., pd.DataFrame]) -> None:
     """A Ray worker needs no shared filesystem: the scenario folder (with its user net) is gone when the
     tasks run, and the traces equal a local run's."""
-    pytest.importorskip("ray")
     folder = tmp_path / "user"
     folder.mkdir()
     shutil.copy(NET, folder / "square.net.xml")
@@ -169,7 +168,7 @@ def test_ray_jobs_carry_their_inputs(tmp_path: Path) -> None:
     # the driver reads the contents; then the files vanish, as on a worker node without a shared filesystem
     carried = [dataclasses.replace(j, inputs=job_inputs(j)) for j in jobs]
     os.rename(folder, tmp_path / "moved")
-    s = run_batch(carried, tmp_path / "ray", workers=2, backend="ray", progress=False)
+    s = ray_batch(carried, tmp_path / "ray", workers=2)
     assert (s["status"] == "ok").all(), s["error"].tolist()
     for j in jobs:
         a = pd.read_parquet(run_dir(tmp_path / "local", j) / "trace.parquet")
