@@ -218,8 +218,10 @@ class TrainResult:
 
 # --------------------------------------------------------------------------------------------- helpers
 def code_version() -> str:
-    """``cosim.__version__`` plus the git commit (and ``-dirty``) when available."""
+    """``cosim.__version__`` plus the git commit (and ``-dirty``) when run from a git checkout."""
     root = Path(__file__).resolve().parent.parent
+    if not (root / ".git").exists():  # an installed package (a venv inside a checkout is not the checkout)
+        return COSIM_VERSION
     try:
         commit = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=root, capture_output=True,
                                 text=True, timeout=5, check=True).stdout.strip()

@@ -125,8 +125,23 @@ def _add_train(sub: argparse._SubParsersAction, argv: Sequence[str] | None) -> N
         sub.add_parser("train", help="train the DDPG policy on an empty looped track")
 
 
+def version_line() -> str:
+    """``cosim VERSION (SUMO VERSION, Python VERSION)``, as ``cosim --version`` prints it."""
+    import platform
+    from importlib import metadata
+
+    from cosim import __version__
+
+    try:
+        sumo = metadata.version("libsumo")
+    except metadata.PackageNotFoundError:
+        sumo = "not installed"
+    return f"cosim {__version__} (libsumo {sumo}, Python {platform.python_version()})"
+
+
 def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     parser = cliargs.CliParser(prog="cosim", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=version_line())
     sub = parser.add_subparsers(dest="command", required=True)
     _add_run(sub)
     p = sub.add_parser("scenarios", help="list the bundled scenarios")

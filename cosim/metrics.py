@@ -170,7 +170,7 @@ def component_shares(trace: pd.DataFrame) -> dict[str, float]:
         parts = {
             k: (trace[w] * trace[f"{sym}_{k}"]).abs() for k, w in (("l", "alpha"), ("f", "beta"), ("p", "lam"))
         }
-        total = sum(parts.values()).replace(0.0, np.nan)
+        total = (parts["l"] + parts["f"] + parts["p"]).replace(0.0, np.nan)
         for k, v in parts.items():
             out[f"share_{kind}_{k}"] = float((v / total).mean()) if total.notna().any() else 0.0
     return out

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal, cast
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from cosim.paths import SCENARIO_DIR
 from cosim.trackgen import GeneratedTrack
 
 if TYPE_CHECKING:
@@ -25,7 +26,6 @@ if TYPE_CHECKING:
 
     from cosim.geometry import Track
 
-SCENARIO_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "scenarios"
 
 MAX_DURATION_S = 1e7  # longest episode or event time accepted [s] (115 days; SUMO's clock ends near 9.2e12 s)
 MAX_TOML_BYTES = 4_000_000  # largest scenario or suite file read [bytes]

@@ -25,9 +25,9 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from cosim.scenario import SCENARIO_DIR, ScenarioError, load_scenario, read_toml
+from cosim.paths import SCENARIO_DIR, SUITE_DIR
+from cosim.scenario import ScenarioError, load_scenario, read_toml
 
-SUITE_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "suites"
 SUITE_KEYS = ("description", "scenarios", "controllers", "seeds", "duration_s", "sweep")
 
 

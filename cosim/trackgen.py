@@ -18,7 +18,7 @@ A draw that fails step 3 or 4 is thrown away and the seeded generator draws agai
 ``MAX_ATTEMPTS`` times), so every layout handed out is valid, and the same spec gives the same layout.
 The layout is written as nodes and edges with shapes (``spreadType="center"``, so an edge's shape is the
 road axis, corners and straights joining tangentially), with fixed number formatting, and built with
-netconvert into a cache folder (:data:`GENERATED_DIR`), like the bundled tracks (:mod:`cosim.tracks`).
+netconvert into ``<cache>/generated/<name>/`` (:func:`generated_dir`), like the bundled tracks (:mod:`cosim.tracks`).
 netconvert's header comment (its date and the paths it was given) is dropped, so the same spec gives the
 same net file byte for byte.
 
@@ -44,8 +44,6 @@ if TYPE_CHECKING:
     from cosim.dynamics import VehicleParams
     from cosim.geometry import Track
 
-GENERATED_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "tracks" / ".generated"
-"""Cache of generated tracks: ``GENERATED_DIR/<name>/<name>.{nod,edg}.xml`` and ``build/<name>.net.xml``."""
 MAX_ATTEMPTS = 400
 ARC_STEP_M = 2.0  # largest spacing of the shape points on an arc [m]
 CHECK_STEP_M = 1.0  # spacing of the axis samples for the clearance check [m]
@@ -319,9 +317,16 @@ def _write_if_changed(path: Path, text: str) -> None:
 _HEADER = re.compile(rb"<!-- generated on .*?-->\s*", re.DOTALL)
 
 
+def generated_dir() -> Path:
+    """Cache of generated tracks: ``<name>/<name>.{nod,edg}.xml`` and ``<name>/build/<name>.net.xml``."""
+    from cosim.paths import cache_dir
+
+    return cache_dir() / "generated"
+
+
 def write_sources(spec: TrackGenSpec, root: Path | None = None) -> Path:
     """Write ``<root>/<name>/<name>.{nod,edg}.xml`` for a spec (unchanged files are not touched)."""
-    folder = (root or GENERATED_DIR) / spec.name
+    folder = (root or generated_dir()) / spec.name
     folder.mkdir(parents=True, exist_ok=True)
     nod, edg = plain_xml(generate(spec))
     _write_if_changed(folder / f"{spec.name}.nod.xml", nod)

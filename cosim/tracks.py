@@ -1,8 +1,9 @@
 """Bundled looped tracks: build their SUMO nets with netconvert (cached) and load them as :class:`Track`.
 
-Sources live in ``sumo_scenarios/tracks/<name>/<name>.nod.xml`` / ``.edg.xml`` (optional ``.con.xml``);
-the net is built into ``sumo_scenarios/tracks/<name>/build/<name>.net.xml`` (gitignored) and rebuilt only
-when the sources or the netconvert options change (sha256 recorded next to the net).
+Sources live in ``sumo_scenarios/tracks/<name>/<name>.nod.xml`` / ``.edg.xml`` (optional ``.con.xml``).
+A bundled track's net is built into the cache folder (``<cache>/tracks/<name>/<name>.net.xml``,
+:func:`cosim.paths.cache_dir`), a track folder of the user's into its own ``build/``; either is rebuilt only
+when the sources, the netconvert options or SUMO's version change (sha256 recorded next to the net).
 """
 
 from __future__ import annotations
@@ -17,10 +18,11 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
+from cosim import paths
 from cosim.geometry import Piece, Track, mean_axis
+from cosim.paths import TRACKS_DIR
 from cosim.trackgen import GeneratedTrack
 
-TRACKS_DIR = Path(__file__).resolve().parent.parent / "sumo_scenarios" / "tracks"
 NETCONVERT_OPTIONS: tuple[str, ...] = (
     "--offset.disable-normalization", "true",  # keep the source coordinates [m]
     "--no-turnarounds", "true",
@@ -89,7 +91,7 @@ def build_net(name_or_dir: str | Path) -> Path:
     src = _source_dir(name_or_dir)
     files = _sources(src)
     digest = _digest(files)
-    build = src / "build"
+    build = paths.cache_dir() / "tracks" / src.name if paths.is_bundled(src) else src / "build"
     net = build / f"{src.name}.net.xml"
     stamp = build / f"{src.name}.net.xml.sha256"
     if net.is_file() and stamp.is_file() and stamp.read_text().strip() == digest:
