@@ -4,6 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh test,ray
-.venv/bin/ruff check cosim agents analysis tests benchmarks
+.venv/bin/ruff check cosim agents analysis tests benchmarks scripts examples
 .venv/bin/mypy
 bash scripts/pytest.sh "$@"
