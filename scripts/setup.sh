@@ -60,7 +60,7 @@ else
   fi
   done_
 fi
-"$py" -c 'import torch; c = torch.version.cuda
+"$py" -W ignore -c 'import torch; c = torch.version.cuda
 print(f"setup: torch {torch.__version__}, " + (f"the CUDA {c} build" if c else "the CPU build"))'
 
 step "the project (editable) with [$extras]"
