@@ -4,8 +4,9 @@ Usage: ``python scripts/check_lock.py [--lock FILE] [--pyproject FILE] [--instal
 line per problem when
 
 - a requirement of ``pyproject.toml`` (its dependencies, every extra, every dependency group and the build
-  system's requires) has no exact ``==`` pin in the lock, or a pin outside the requirement's range (the lock
-  is stale: refresh it with ``bash scripts/lock.sh``);
+  system's requires) has no exact ``==`` pin in the lock, or a pin outside the requirement's range, or a pin
+  disagrees with ``scripts/lock-constraints.txt`` (the lock is stale: refresh it with
+  ``bash scripts/lock.sh``);
 - with ``--installed``: a distribution installed in this interpreter's environment is not pinned in the lock,
   or is pinned at another version (the environment did not come from the lock). A local version label
   (torch's ``+cpu``) is the same release as the pin without it.
@@ -50,8 +51,8 @@ def read_lock(path: Path) -> dict[str, list[Requirement]]:
 
 
 def project_requirements(pyproject: Path) -> list[tuple[str, Requirement]]:
-    """Every requirement the project states, each with where it is stated (``dependencies``, ``extra test``,
-    ``group build``, ``build-system``)."""
+    """Every requirement the project states, each with where it is stated (``pyproject.toml, dependencies``,
+    ``pyproject.toml, extra test``, ``..., group build``, ``..., build-system``)."""
     data = tomllib.loads(pyproject.read_text())
     project = data.get("project", {})
     out = [("dependencies", Requirement(r)) for r in project.get("dependencies", [])]
@@ -60,7 +61,13 @@ def project_requirements(pyproject: Path) -> list[tuple[str, Requirement]]:
     for group, reqs in data.get("dependency-groups", {}).items():
         out += [(f"group {group}", Requirement(r)) for r in reqs if isinstance(r, str)]
     out += [("build-system", Requirement(r)) for r in data.get("build-system", {}).get("requires", [])]
-    return out
+    return [(f"{pyproject.name}, {where}", req) for where, req in out]
+
+
+def constraint_requirements(path: Path) -> list[tuple[str, Requirement]]:
+    """The lock's own choices (``scripts/lock-constraints.txt``), each with its file name as where."""
+    lines = (ln.split("#", 1)[0].strip() for ln in path.read_text().splitlines())
+    return [(path.name, Requirement(ln)) for ln in lines if ln]
 
 
 def _version(req: Requirement) -> Version:
@@ -71,20 +78,22 @@ def project_name(pyproject: Path) -> str:
     return canonicalize_name(tomllib.loads(pyproject.read_text())["project"]["name"])
 
 
-def check_pyproject(pins: dict[str, list[Requirement]], pyproject: Path, lock: Path) -> list[str]:
-    """Problems between the project's requirements and the lock's pins."""
+def check_pyproject(pins: dict[str, list[Requirement]], pyproject: Path, lock: Path,
+                    constraints: Path | None = None) -> list[str]:
+    """Problems between the project's requirements (and the lock's constraints) and the lock's pins."""
     problems = []
     own = project_name(pyproject)
-    for where, req in project_requirements(pyproject):
+    reqs = project_requirements(pyproject) + (constraint_requirements(constraints) if constraints else [])
+    for where, req in reqs:
         name = canonicalize_name(req.name)
         if name == own:
             continue  # an extra naming the project itself
         if name not in pins:
-            problems.append(f"{req.name} ({pyproject.name}, {where}: {req}) is not pinned in {lock.name}")
+            problems.append(f"{req.name} ({where}: {req}) is not pinned in {lock.name}")
             continue
         for pin in pins[name]:
             if not req.specifier.contains(_version(pin), prereleases=True):
-                problems.append(f"{lock.name} pins {pin} outside {pyproject.name}'s range ({where}: {req})")
+                problems.append(f"{lock.name} pins {pin} outside the range of {where}: {req}")
     return problems
 
 
@@ -111,6 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--lock", type=Path, default=ROOT / "requirements-lock.txt")
     parser.add_argument("--pyproject", type=Path, default=ROOT / "pyproject.toml")
+    parser.add_argument("--constraints", type=Path, default=ROOT / "scripts" / "lock-constraints.txt")
     parser.add_argument("--installed", action="store_true",
                         help="also check the distributions installed in this interpreter's environment")
     args = parser.parse_args(argv)
@@ -119,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     except (OSError, ValueError) as exc:
         print(f"check_lock: {exc}", file=sys.stderr)
         return 1
-    problems = check_pyproject(pins, args.pyproject, args.lock)
+    problems = check_pyproject(pins, args.pyproject, args.lock, args.constraints)
     if args.installed:
         problems += check_installed(pins, args.lock, project_name(args.pyproject))
     for p in problems:
@@ -129,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
               "with `bash scripts/setup.sh`", file=sys.stderr)
         return 1
     n = sum(len(v) for v in pins.values())
-    print(f"check_lock: {args.lock.name} ({n} pins) agrees with {args.pyproject.name}"
+    print(f"check_lock: {args.lock.name} ({n} pins) agrees with {args.pyproject.name} and {args.constraints.name}"
           + (" and with this environment" if args.installed else ""))
     return 0
 

@@ -49,7 +49,7 @@ def without_pin(name: str, tmp_path: Path) -> Path:
 def test_lock_agrees_with_pyproject_and_this_venv() -> None:
     res = check("--installed")
     assert res.returncode == 0, res.stderr
-    assert "agrees with pyproject.toml and with this environment" in res.stdout
+    assert "agrees with pyproject.toml and lock-constraints.txt and with this environment" in res.stdout
 
 
 @pytest.mark.parametrize("kind", ["direct", "transitive"])
@@ -74,8 +74,15 @@ def test_check_fails_when_pyproject_moves_past_the_lock(tmp_path: Path) -> None:
     (tmp_path / "pyproject.toml").write_text(new_dep)
     res = check("--pyproject", tmp_path / "pyproject.toml")
     assert res.returncode == 1
-    assert "outside pyproject.toml's range (dependencies: numpy>=99)" in res.stderr, res.stderr
+    assert "outside the range of pyproject.toml, dependencies: numpy>=99" in res.stderr, res.stderr
     assert "requests-toolbelt (pyproject.toml, dependencies: requests-toolbelt>=1) is not pinned" in res.stderr
+
+
+def test_check_fails_when_the_lock_leaves_its_constraints(tmp_path: Path) -> None:
+    (tmp_path / "lock-constraints.txt").write_text("torch==2.14.1  # another release\n")
+    res = check("--constraints", tmp_path / "lock-constraints.txt")
+    assert res.returncode == 1
+    assert "pins torch==2.13.0 outside the range of lock-constraints.txt: torch==2.14.1" in res.stderr, res.stderr
 
 
 def test_check_fails_on_a_version_other_than_the_pin(tmp_path: Path) -> None:
@@ -84,7 +91,7 @@ def test_check_fails_on_a_version_other_than_the_pin(tmp_path: Path) -> None:
     res = check("--lock", tmp_path / "requirements-lock.txt", "--installed")
     assert res.returncode == 1
     assert f"pandas {metadata.version('pandas')} is installed, requirements-lock.txt pins 2.0.0" in res.stderr
-    assert "outside pyproject.toml's range" in res.stderr  # 2.0.0 is below pyproject's pandas>=2.1
+    assert "pins pandas==2.0.0 outside the range of pyproject.toml, dependencies: pandas>=2.1" in res.stderr
 
 
 def test_check_refuses_a_line_that_is_not_a_pin(tmp_path: Path) -> None:
