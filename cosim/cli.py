@@ -126,7 +126,7 @@ def _add_train(sub: argparse._SubParsersAction, argv: Sequence[str] | None) -> N
 
 
 def version_line() -> str:
-    """``cosim VERSION (SUMO VERSION, Python VERSION)``, as ``cosim --version`` prints it."""
+    """``cosim VERSION (libsumo VERSION, Python VERSION)``, as ``cosim --version`` prints it."""
     import platform
     from importlib import metadata
 

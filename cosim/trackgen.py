@@ -18,8 +18,8 @@ A draw that fails step 3 or 4 is thrown away and the seeded generator draws agai
 ``MAX_ATTEMPTS`` times), so every layout handed out is valid, and the same spec gives the same layout.
 The layout is written as nodes and edges with shapes (``spreadType="center"``, so an edge's shape is the
 road axis, corners and straights joining tangentially), with fixed number formatting, and built with
-netconvert into ``<cache>/generated/<name>/`` (:func:`generated_dir`), like the bundled tracks (:mod:`cosim.tracks`).
-netconvert's header comment (its date and the paths it was given) is dropped, so the same spec gives the
+netconvert into ``<cache>/generated/<name>/`` (:func:`generated_dir`), like the bundled tracks
+(:mod:`cosim.tracks`). netconvert's header comment (its date and the paths it was given) is dropped, so the same spec gives the
 same net file byte for byte.
 
 In a scenario: ``track = { generated = { seed = 7, min_radius_m = 15.0 } }`` (:class:`GeneratedTrack`).
@@ -39,6 +39,8 @@ from typing import TYPE_CHECKING, Annotated
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from cosim.paths import cache_dir
 
 if TYPE_CHECKING:
     from cosim.dynamics import VehicleParams
@@ -319,8 +321,6 @@ _HEADER = re.compile(rb"<!-- generated on .*?-->\s*", re.DOTALL)
 
 def generated_dir() -> Path:
     """Cache of generated tracks: ``<name>/<name>.{nod,edg}.xml`` and ``<name>/build/<name>.net.xml``."""
-    from cosim.paths import cache_dir
-
     return cache_dir() / "generated"
 
 
