@@ -20,6 +20,10 @@ pip_install() { "$py" -m pip install -q -c "$lock" "$@"; }
 if [ ! -x "$py" ]; then
   PY=${PYTHON:-python3.11}
   command -v "$PY" >/dev/null 2>&1 || PY=python3
+  if ! "$PY" -c 'import sys; sys.exit(sys.version_info < (3, 11))' 2>/dev/null; then
+    echo "setup: $PY is $("$PY" --version 2>&1); the project needs Python 3.11 or later: set PYTHON" >&2
+    exit 1
+  fi
   step "creating the venv $venv with $("$PY" --version 2>&1)"
   "$PY" -m venv "$venv"
   done_
