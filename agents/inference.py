@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import io
 import json
 import os
 import tempfile
@@ -153,8 +154,10 @@ def write_sidecar(checkpoint: str | os.PathLike[str], policy: ActorInference, me
     fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
     try:
         os.chmod(tmp, 0o644)  # mkstemp's 0600 would hide a shipped policy from other users
+        buf = io.BytesIO()  # np.savez does not close its zip on a failed write (a traceback at exit)
+        np.savez(buf, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
         with os.fdopen(fd, "wb") as f:
-            np.savez(f, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
+            f.write(buf.getbuffer())
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, out)

@@ -450,10 +450,15 @@ def default_name(path: Path) -> str:
 
 
 def resolve_path(file: str | Path, field: str, p: Path) -> Path:
-    """``p`` made absolute with symlinks resolved; a symlink loop is a :class:`ScenarioError` of ``field``."""
+    """``p`` made absolute with symlinks resolved; a symlink loop is a :class:`ScenarioError` of ``field``.
+
+    A path that does not exist is returned resolved as far as it goes (the caller says it is missing).
+    """
     try:
+        return p.resolve(strict=True)  # a loop: RuntimeError on Python 3.11, OSError (ELOOP) from 3.13 on
+    except FileNotFoundError:
         return p.resolve()
-    except (RuntimeError, OSError) as exc:  # Python 3.11 raises RuntimeError("Symlink loop from ...")
+    except (RuntimeError, OSError) as exc:
         raise ScenarioError(file, field, f"{p}: cannot resolve the path ({exc})") from None
 
 

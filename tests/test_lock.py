@@ -11,6 +11,7 @@ from importlib import metadata
 from pathlib import Path
 
 import pytest
+import tomli_w
 from packaging.requirements import Requirement
 from packaging.utils import canonicalize_name
 
@@ -67,11 +68,18 @@ def test_check_fails_when_a_pin_is_removed(kind: str, tmp_path: Path) -> None:
         assert check("--lock", tmp_path / "requirements-lock.txt").returncode == 0
 
 
+def requirement(name: str) -> str:
+    """pyproject.toml's requirement of ``name`` (its dependencies)."""
+    deps = tomllib.loads(PYPROJECT.read_text())["project"]["dependencies"]
+    return next(r for r in deps if canonicalize_name(Requirement(r).name) == name)
+
+
 def test_check_fails_when_pyproject_moves_past_the_lock(tmp_path: Path) -> None:
-    text = PYPROJECT.read_text()
-    new_dep = text.replace('"numpy>=1.26",', '"numpy>=99",\n    "requests-toolbelt>=1",', 1)
-    assert new_dep != text
-    (tmp_path / "pyproject.toml").write_text(new_dep)
+    data = tomllib.loads(PYPROJECT.read_text())
+    deps = data["project"]["dependencies"]
+    deps[deps.index(requirement("numpy"))] = "numpy>=99"
+    deps.append("requests-toolbelt>=1")
+    (tmp_path / "pyproject.toml").write_text(tomli_w.dumps(data))
     res = check("--pyproject", tmp_path / "pyproject.toml")
     assert res.returncode == 1
     assert "outside the range of pyproject.toml, dependencies: numpy>=99" in res.stderr, res.stderr
@@ -86,12 +94,14 @@ def test_check_fails_when_the_lock_leaves_its_constraints(tmp_path: Path) -> Non
 
 
 def test_check_fails_on_a_version_other_than_the_pin(tmp_path: Path) -> None:
+    assert not Requirement(requirement("pandas")).specifier.contains("2.0.0")
     lock = re.sub(r"^pandas==\S+", "pandas==2.0.0", LOCK.read_text(), count=1, flags=re.M)
     (tmp_path / "requirements-lock.txt").write_text(lock)
     res = check("--lock", tmp_path / "requirements-lock.txt", "--installed")
     assert res.returncode == 1
     assert f"pandas {metadata.version('pandas')} is installed, requirements-lock.txt pins 2.0.0" in res.stderr
-    assert "pins pandas==2.0.0 outside the range of pyproject.toml, dependencies: pandas>=2.1" in res.stderr
+    assert f"pins pandas==2.0.0 outside the range of pyproject.toml, dependencies: {requirement('pandas')}" \
+        in res.stderr
 
 
 def test_check_refuses_a_line_that_is_not_a_pin(tmp_path: Path) -> None:
