@@ -10,6 +10,7 @@ on top of the ego) is checked by :func:`check_against_track` once the track is l
 
 from __future__ import annotations
 
+import errno
 import math
 import stat
 import tomllib
@@ -455,11 +456,13 @@ def resolve_path(file: str | Path, field: str, p: Path) -> Path:
     A path that does not exist is returned resolved as far as it goes (the caller says it is missing).
     """
     try:
-        return p.resolve(strict=True)  # a loop: RuntimeError on Python 3.11, OSError (ELOOP) from 3.13 on
+        return p.resolve(strict=True)
     except FileNotFoundError:
         return p.resolve()
-    except (RuntimeError, OSError) as exc:
-        raise ScenarioError(file, field, f"{p}: cannot resolve the path ({exc})") from None
+    except (RuntimeError, OSError) as exc:  # a loop: RuntimeError on Python 3.11, OSError ELOOP on 3.13
+        loop = isinstance(exc, RuntimeError) or exc.errno == errno.ELOOP
+        why = "a symlink loop" if loop else str(exc)
+        raise ScenarioError(file, field, f"{p}: cannot resolve the path: {why}") from None
 
 
 def load_scenario(name_or_path: str | Path, seed: int | None = None) -> Scenario:

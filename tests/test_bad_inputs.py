@@ -101,7 +101,7 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     ("speed_factor_huge.toml", "traffic.speed_factor", ("less than or equal to 5",), False),
     # paths SUMO or the OS cannot take
     ("net_with_comma.toml", "track", ("sq,uare.net.xml", "splits file names at ','"), True),
-    ("symlink_loop_track.toml", "track", ("loop_a.net.xml", "cannot resolve", "Symlink loop"), True),
+    ("symlink_loop_track.toml", "track", ("loop_a.net.xml", "cannot resolve the path: a symlink loop"), True),
 ]
 # paths that are not corpus files: (path relative to tests/, field, reason words)
 PATH_CASES: list[tuple[str, str, tuple[str, ...]]] = [
