@@ -45,14 +45,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from agents.base import NOTHING_EXTRA, Command
+from cosim import kernels
 from cosim.checks import check_numbers
+from cosim.control import NOTHING_EXTRA, Command
 from cosim.sensors import N_SECTORS, SECTOR_DEG, SENSOR_RANGE_M, TorcsSensors
-
-try:  # the compiled sector sums (cosim/_step.c, built by pip install); the Python loop otherwise
-    import cosim._step as _step
-except ImportError:  # pragma: no cover - a source checkout without the build
-    _step = None  # type: ignore[assignment]
 
 # Sector angles of the authors' sum, phi_i = (i+1)*10 deg, i = 0..35 [rad]; tables computed once.
 SECTOR_PHI_RAD: np.ndarray = np.deg2rad((np.arange(N_SECTORS) + 1.0) * SECTOR_DEG)
@@ -119,13 +115,12 @@ def apf_paper(opponents: np.ndarray, params: APFParams = PAPER_APF) -> APFResult
     if d.size != N_SECTORS:
         raise ValueError(f"opponents must have {N_SECTORS} sectors, got shape {np.shape(opponents)}")
     rng, floor, neg_eta = params.sensor_range_m, params.min_distance_m, -params.eta
-    if _step is not None:  # the same loop compiled (cosim/_step.c, same bits); None: left to Python
-        got = _step.apf_sums(np.ascontiguousarray(d).ravel(), SIN_PHI, COS_PHI, rng, floor, neg_eta)
-        if got is not None:
-            s_sum, c_sum, n, n_invalid = got
-            if n == 0:
-                return APFResult(0.0, 0.0, 0, n_invalid)
-            return APFResult(-params.k_fx * s_sum, params.k_fy * c_sum, n, n_invalid)
+    got = kernels.apf_sums(np.ascontiguousarray(d).ravel(), SIN_PHI, COS_PHI, rng, floor, neg_eta)
+    if got is not None:  # the same loop compiled (same bits); None: the Python loop below
+        s_sum, c_sum, n, n_invalid = got
+        if n == 0:
+            return APFResult(0.0, 0.0, 0, n_invalid)
+        return APFResult(-params.k_fx * s_sum, params.k_fy * c_sum, n, n_invalid)
     n_invalid = n = 0
     s_sum = c_sum = 0.0
     for x, sin_phi, cos_phi in zip(d.ravel().tolist(), _SIN_PHI, _COS_PHI, strict=True):
@@ -187,7 +182,7 @@ def repulsive_force_exact(
 
 
 class APFController:
-    """The APF term alone as a :class:`~agents.base.Controller` (paper preset on the 36 opponent sectors)."""
+    """The APF term alone as a :class:`~cosim.control.Controller` (paper preset on the 36 opponent sectors)."""
 
     name = "apf"
     requirements = NOTHING_EXTRA  # reads the opponent sectors only

@@ -7,7 +7,7 @@
 * ``fusion_exact``: the fusion with the exact-geometry APF instead of the paper's sector sums;
 * ``ddpg_multitrack`` / ``fusion_multitrack``: ``ddpg`` / ``fusion`` with the policy trained across
   generated tracks (``ddpg_multitrack.pt``); any of them takes ``--policy NAME`` (e.g. ``multitrack``);
-* ``sumo``: SUMO's own driver models (registered in :mod:`agents.registry`).
+* ``sumo``: SUMO's own driver models (registered in :mod:`cosim.registry`).
 """
 
 from __future__ import annotations
@@ -18,12 +18,12 @@ from pathlib import Path
 import numpy as np
 
 from agents.apf import PAPER_APF, APFParams, apf_exact, apf_paper
-from agents.base import NOTHING_EXTRA, Command, Controller, Requirements
 from agents.fusion import PAPER_WEIGHTS, FusionWeights, fuse
 from agents.inference import CheckpointError, DDPGController, load_actor
-from agents.registry import ControllerContext, register
 from agents.tracking import PAPER_TRACKING, PathTrackingController
+from cosim.control import NOTHING_EXTRA, Command, Controller, Requirements
 from cosim.observation import observation_vector, sensors_for_layout
+from cosim.registry import ControllerContext, register
 from cosim.sensors import TorcsSensors
 
 MPS_TO_KMH = 3.6

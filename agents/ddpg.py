@@ -45,7 +45,6 @@ import io
 import math
 import os
 import sys
-import tempfile
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -57,6 +56,7 @@ from torch import nn
 
 from agents.inference import ActorInference, CheckpointError, CheckpointMetadata, write_sidecar
 from agents.inference import DDPGController as DDPGController  # torch-free (agents.inference), re-exported
+from cosim.io import write_atomic
 
 CHECKPOINT_FORMAT = 1
 MAX_LAYER = 4096  # widest layer (and observation) a config or checkpoint may ask for
@@ -436,20 +436,9 @@ def save_checkpoint(path: str | os.PathLike[str], learner_or_actor: DDPG | Actor
             critic_opt=learner_or_actor.critic_opt.state_dict(),
             updates=learner_or_actor.updates,
         )
-    path.parent.mkdir(parents=True, exist_ok=True)
     buf = io.BytesIO()
     torch.save(payload, buf)  # in memory first: a full disk is then a plain OSError (ENOSPC), not torch's own
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(buf.getbuffer())
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_atomic(path, buf.getvalue())
     write_sidecar(path, ActorInference.from_actor(actor), meta)  # inference without torch
     return path
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from agents.base import Command
+from cosim.control import Command
 
 
 @dataclass(frozen=True)

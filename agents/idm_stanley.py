@@ -24,8 +24,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from agents.base import NOTHING_EXTRA, Command, Controller
-from agents.registry import ControllerContext, register
 from agents.safety import (
     FALLBACK_ACCEL,
     LaneChoiceParams,
@@ -38,8 +36,10 @@ from agents.safety import (
     sensors_usable,
 )
 from agents.speed_profile import SpeedProfile, SpeedProfileParams
+from cosim.control import NOTHING_EXTRA, Command, Controller
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
+from cosim.registry import ControllerContext, register
 from cosim.sensors import TorcsSensors
 
 

@@ -14,11 +14,9 @@ tested against ``Actor.forward`` at 1e-6).
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import io
 import json
 import os
-import tempfile
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -27,23 +25,16 @@ from typing import Any
 
 import numpy as np
 
-from agents.base import DEFAULT_REQUIREMENTS, Command, Requirements
 from cosim import __version__ as CODE_VERSION
+from cosim import kernels
+from cosim.control import DEFAULT_REQUIREMENTS, CheckpointError, Command, Requirements
+from cosim.io import sha256_file, write_atomic
 from cosim.sensors import TorcsSensors
-
-try:  # the compiled finiteness check (cosim/_step.c, built by pip install); numpy's otherwise
-    import cosim._step as _step
-except ImportError:  # pragma: no cover - a source checkout without the build
-    _step = None  # type: ignore[assignment]
 
 SIDECAR_FORMAT = 1
 SIDECAR_SUFFIX = ".npz"
 MAX_SIDECAR_BYTES = 1 << 28  # largest sidecar read [bytes] (a 4096-4096 actor is ~70 MB)
 _ARRAYS = ("w1", "b1", "w2", "b2", "w3", "b3")
-
-
-class CheckpointError(ValueError):
-    """A checkpoint cannot be used: missing, unreadable, incomplete, or not matching what the caller expects."""
 
 
 @dataclass(frozen=True)
@@ -135,37 +126,16 @@ def sidecar_path(checkpoint: str | os.PathLike[str]) -> Path:
     return Path(checkpoint).with_suffix(SIDECAR_SUFFIX)
 
 
-def file_sha256(path: str | os.PathLike[str]) -> str:
-    """Hex SHA-256 of a file's bytes."""
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
 def write_sidecar(checkpoint: str | os.PathLike[str], policy: ActorInference, metadata: CheckpointMetadata) -> Path:
     """Write ``NAME.npz`` beside the (already written) checkpoint ``NAME.pt``, atomically; returns its path."""
     ckpt = Path(checkpoint)
     out = sidecar_path(ckpt)
-    header = {"format": SIDECAR_FORMAT, "checkpoint_sha256": file_sha256(ckpt), "checkpoint_name": ckpt.name,
+    header = {"format": SIDECAR_FORMAT, "checkpoint_sha256": sha256_file(ckpt), "checkpoint_name": ckpt.name,
               "metadata": metadata.to_dict()}
     arrays: dict[str, Any] = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in policy.arrays().items()}
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
-    try:
-        os.chmod(tmp, 0o644)  # mkstemp's 0600 would hide a shipped policy from other users
-        buf = io.BytesIO()  # np.savez does not close its zip on a failed write (a traceback at exit)
-        np.savez(buf, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
-        with os.fdopen(fd, "wb") as f:
-            f.write(buf.getbuffer())
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return out
+    buf = io.BytesIO()  # np.savez does not close its zip on a failed write (a traceback at exit)
+    np.savez(buf, header=np.array(json.dumps(header, sort_keys=True)), **arrays)
+    return write_atomic(out, buf.getvalue())
 
 
 def read_sidecar(path: str | os.PathLike[str],
@@ -196,7 +166,7 @@ def read_sidecar(path: str | os.PathLike[str],
         raise CheckpointError(f"{p}: policy sidecar format {header.get('format') if isinstance(header, dict) else header!r}, "
                               f"this code reads {SIDECAR_FORMAT}")
     if checkpoint is not None:
-        digest = file_sha256(checkpoint)
+        digest = sha256_file(checkpoint)
         if header.get("checkpoint_sha256") != digest:
             raise CheckpointError(f"{p}: stale policy sidecar: exported from another version of {Path(checkpoint).name} "
                                   "(run `cosim export-policy` on it)")
@@ -286,7 +256,7 @@ class DDPGController:
 
     def act(self, sensors: TorcsSensors) -> Command:
         obs = np.asarray(self.obs_fn(sensors), dtype=np.float32)
-        finite = _step.all_finite(obs) if _step is not None else None  # compiled: same answer, no temporaries
+        finite = kernels.all_finite(obs)  # compiled: same answer, no temporaries; None: numpy's
         invalid = not (finite if finite is not None else bool(np.isfinite(obs).all()))
         if invalid:
             obs = np.nan_to_num(obs, nan=0.0, posinf=0.0, neginf=0.0)

@@ -23,11 +23,9 @@ from pathlib import Path
 from typing import Any
 
 from agents.apf import PAPER_APF, apf_paper
-from agents.base import Command, Controller
 from agents.controllers import MPS_TO_KMH, load_policy
 from agents.fusion import FusionWeights, fuse
 from agents.inference import DDPGController  # torch-free
-from agents.registry import ControllerContext, PresetError, register
 from agents.safety import (
     FALLBACK_ACCEL,
     EgoState,
@@ -52,8 +50,10 @@ from agents.safety import (
 from agents.speed_profile import ProfilePoint, SpeedProfile, SpeedProfileParams
 from agents.tracking import PAPER_TRACKING, PathTrackingController
 from cosim.checks import check_numbers
+from cosim.control import Command, Controller
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
+from cosim.registry import ControllerContext, PresetError, register
 from cosim.sensors import TorcsSensors
 
 # fusion_safe's curve profile: 0.75 mu g laterally (the friction circle's 25 % reserve on it leaves 0.35 mu g of

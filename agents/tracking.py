@@ -37,8 +37,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from agents.base import NOTHING_EXTRA, Command
 from cosim.checks import check_numbers
+from cosim.control import NOTHING_EXTRA, Command
 from cosim.sensors import TorcsSensors
 
 
@@ -102,7 +102,7 @@ def traction_slip(wheel_spin_vel: np.ndarray) -> float:
 
 
 class PathTrackingController:
-    """Path tracking as a :class:`~agents.base.Controller`: ``act`` gives steer = delta_p, accel = tau_p."""
+    """Path tracking as a :class:`~cosim.control.Controller`: ``act`` gives steer = delta_p, accel = tau_p."""
 
     name = "tracking"
     requirements = NOTHING_EXTRA  # reads angle, trackPos, speed and wheel spin: no rays

@@ -24,7 +24,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from cosim.metrics import aggregated  # noqa: E402
+from cosim.io import write_atomic  # noqa: E402
+from cosim.metrics import NO_TTC, aggregated  # noqa: E402
 from cosim.results import Results, load, write_by_scenario  # noqa: E402
 
 COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -194,27 +195,17 @@ def plot_comparison(by: pd.DataFrame, path: Path) -> Path | None:
 
 def safety_section(res: Results, d: Path) -> list[str]:
     """Per controller over every scenario: runs with a collision, impact speeds (relative speed at first
-    contact, from each run's collisions.parquet), the smallest TTC and a safety layer's interventions."""
-    from cosim.results import run_path
-
+    contact: the summary's ``impact_speed_max_mps`` and ``impact_speed_sum_mps``), the smallest TTC and a
+    safety layer's interventions."""
     s = res.summary[res.summary["status"] != "failed"]
     if s.empty:
         return []
     rows = []
     for ctrl, g in s.groupby("controller", sort=False):
-        impacts: list[float] = []
-        for r in g.itertuples():
-            try:
-                path = run_path(d, str(r.scenario), str(ctrl), int(r.seed), summary=res.summary,
-                                scenario_file=getattr(r, "scenario_file", None)) / "collisions.parquet"
-            except (ValueError, KeyError, FileNotFoundError):
-                continue
-            if path.is_file():
-                with path.open("rb") as fh:  # a handle: pyarrow reads "exp:1/..." as a URI
-                    impacts += pd.read_parquet(fh)["rel_speed_mps"].astype(float).tolist()
         ttc = pd.to_numeric(g["min_ttc_s"], errors="coerce")
-        ttc = ttc[ttc < 1e8]
+        ttc = ttc[ttc < NO_TTC]
         col = pd.to_numeric(g["collisions"], errors="coerce")
+        hit = g[col > 0]
 
         def _mean(c: str, frame: pd.DataFrame = g) -> float:
             return float(pd.to_numeric(frame[c], errors="coerce").mean()) if c in frame else float("nan")
@@ -226,8 +217,10 @@ def safety_section(res: Results, d: Path) -> list[str]:
             if "collisions_avoidable" in g else -1,
             "unavoidable": int(pd.to_numeric(g["collisions_unavoidable"], errors="coerce").sum())
             if "collisions_unavoidable" in g else -1,
-            "impact speed max [m/s]": max(impacts) if impacts else float("nan"),
-            "impact speed mean [m/s]": float(np.mean(impacts)) if impacts else float("nan"),
+            "impact speed max [m/s]": float(pd.to_numeric(hit["impact_speed_max_mps"]).max())
+            if len(hit) else float("nan"),
+            "impact speed mean [m/s]": float(pd.to_numeric(hit["impact_speed_sum_mps"]).sum() / col[col > 0].sum())
+            if len(hit) and "impact_speed_sum_mps" in hit else float("nan"),
             "min TTC [s]": float(ttc.min()) if len(ttc) else float("nan"),
             "offroad events": int(pd.to_numeric(g["offroad_events"], errors="coerce").sum()),
             "accel bounded [% steps]": 100 * _mean("safety_long_share"),
@@ -306,8 +299,4 @@ def write_report(dir: Path | str) -> Path:
         if len(fs):
             lines += ["## Fusion component shares (mean share of |weighted term| in the command)", "",
                       _md_table(fs), ""]
-    path = d / "report.md"
-    tmp = path.with_name(".report.md.tmp")
-    tmp.write_text("\n".join(lines), encoding="utf-8")
-    tmp.replace(path)
-    return path
+    return write_atomic(d / "report.md", "\n".join(lines))

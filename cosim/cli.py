@@ -1,6 +1,7 @@
 """The ``cosim`` command line: run one episode, train the policy, run batches, rebuild reports.
 
-Bad input (a scenario, suite, track or checkpoint that is wrong) prints one line naming the file, the field
+The world's own commands are here; ``train``, ``export-policy`` and ``tune`` come from the ``agents`` plugin
+(:mod:`cosim.plugins`), each imported only when the command line names it. Bad input (a scenario, suite, track or checkpoint that is wrong) prints one line naming the file, the field
 and the reason, and exits with status 2 without a traceback.
 """
 
@@ -20,8 +21,8 @@ EXIT_BAD_INPUT = 2
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
-    from agents.inference import CheckpointError
-    from agents.registry import PresetError
+    from cosim.control import CheckpointError
+    from cosim.registry import PresetError
     from cosim.runner import OutputError
     from cosim.scenario import ScenarioError
     from cosim.tracks import TrackError
@@ -100,7 +101,7 @@ def cmd_freeze(args: argparse.Namespace) -> int:
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
-    from agents.registry import controller_names
+    from cosim.registry import controller_names
 
     p = sub.add_parser("run", help="drive one episode and write trace.parquet and summary.parquet")
     p.add_argument("scenario", help="scenario name (sumo_scenarios/scenarios/NAME.toml) or a .toml path")
@@ -114,15 +115,17 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=cmd_run)
 
 
-def _add_train(sub: argparse._SubParsersAction, argv: Sequence[str] | None) -> None:
-    """``cosim train``: its module (and torch) is imported only when the command line asks for it."""
-    words = list(sys.argv[1:] if argv is None else argv)
-    if "train" in words[:1]:
-        from agents.train import add_train_command
+def _add_plugin_commands(sub: argparse._SubParsersAction, argv: Sequence[str] | None) -> None:
+    """The plugins' subcommands: the one the command line names is built (its module imported); the others
+    are listed in ``--help`` only, so torch (``train``) stays out of every other command and of the workers."""
+    from cosim import plugins
 
-        add_train_command(sub)
-    else:  # listed in --help; torch stays out of every other command (a run, a batch's workers)
-        sub.add_parser("train", help="train the DDPG policy on an empty looped track")
+    words = list(sys.argv[1:] if argv is None else argv)
+    for command in plugins.commands():
+        if command.name in words[:1]:
+            command.add(sub)
+        else:
+            sub.add_parser(command.name, help=command.help)
 
 
 def version_line() -> str:
@@ -156,16 +159,11 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_freeze)
     from cosim.search import add_search_command
     add_search_command(sub)
-    _add_train(sub, argv)
-    from agents.inference import add_export_command
-    add_export_command(sub)
     from cosim.batch import add_batch_commands
     add_batch_commands(sub)
-    from cosim.tune import add_tune_command
-    add_tune_command(sub)
     from cosim.trackgen import add_tracks_command
     add_tracks_command(sub)
-    # subcommands defined next to their code (train: agents.train; batch, report: cosim.batch)
+    _add_plugin_commands(sub, argv)
     return parser
 
 

@@ -350,11 +350,12 @@ class EventMonitor:
 
 
 def collision_columns(events: list[CollisionEvent]) -> dict[str, float | int]:
-    """Summary columns of a run's collisions: ``impact_speed_max_mps`` (0 without a collision) and
-    ``collisions_<type>`` counts for each of :data:`CONTACT_TYPES`."""
-    out: dict[str, float | int] = {
-        "impact_speed_max_mps": max((e.rel_speed_mps for e in events), default=0.0)
-    }
+    """Summary columns of a run's collisions: ``impact_speed_max_mps`` and ``impact_speed_sum_mps``, the
+    largest and the sum of the impact speeds (:attr:`CollisionEvent.rel_speed_mps`; 0 without a collision),
+    and ``collisions_<type>`` counts for each of :data:`CONTACT_TYPES`."""
+    speeds = [e.rel_speed_mps for e in events]
+    out: dict[str, float | int] = {"impact_speed_max_mps": max(speeds, default=0.0),
+                                   "impact_speed_sum_mps": math.fsum(speeds)}
     for kind in CONTACT_TYPES:
         out[f"collisions_{kind}"] = sum(e.contact_type == kind for e in events)
     return out

@@ -40,8 +40,8 @@ import gymnasium as gym
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from agents.base import Requirements
 from cosim import rules
+from cosim.control import Requirements
 from cosim.observation import gym_torcs_sensors, observation_layout, observation_vector
 from cosim.scenario import Scenario, ScenarioError, load_scenario, validation_to_error
 from cosim.sensors import Sensor

@@ -208,10 +208,9 @@ def load(dir: Path | str, *, write_csv: bool = False) -> Results:
 
 
 def write_by_scenario(by: pd.DataFrame, dir: Path | str) -> Path:
-    import os
+    from cosim.io import atomic_path
 
     path = Path(dir) / "by_scenario.csv"
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    by.to_csv(tmp, index=False)
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        by.to_csv(tmp, index=False)
     return path

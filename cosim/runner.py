@@ -17,12 +17,13 @@ from typing import Any, cast
 import pandas as pd
 from libsumo import TraCIException
 
-from agents.registry import ControllerContext, make_controller
 from cosim import rules
 from cosim.avoidability import AvoidabilityMonitor
 from cosim.collisions import collision_columns
 from cosim.dynamics import VehicleParams
+from cosim.io import atomic_path
 from cosim.metrics import summarize
+from cosim.registry import ControllerContext, make_controller
 from cosim.scenario import Scenario, load_scenario
 from cosim.session import SumoError
 from cosim.tracks import load_track
@@ -80,13 +81,8 @@ def check_writable(out: Path) -> None:
 
 def write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
     """Write a DataFrame to Parquet via a temporary file and ``os.replace`` (no half-written files)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
+    with atomic_path(path) as tmp:
         df.to_parquet(tmp, index=False)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def controller_context(scn: Scenario, policy_path: str | None = None) -> ControllerContext:

@@ -15,7 +15,7 @@ Conventions (TORCS's, kept on purpose):
 Sensors are objects of one small protocol, :class:`Sensor`: a name, the observation entries it contributes
 (``layout``), ``measure(frame)`` (its raw reading from what the world knows at one step, a :class:`Frame`)
 and ``encode(sensors)`` (its normalised observation entries). A controller lists the sensors it needs in its
-``requirements`` (:class:`agents.base.Requirements`); the world measures exactly those, and a policy's
+``requirements`` (:class:`cosim.control.Requirements`); the world measures exactly those, and a policy's
 observation is the concatenation of its sensors' encodings (:mod:`cosim.observation`). The built-in ones:
 the always-present fields (:data:`ANGLE`, :data:`TRACK_POS`, :data:`SPEED`, :data:`WHEEL_SPIN`, :data:`RPM`,
 :data:`OPPONENTS`), and the ray sensors measured on request (:data:`RANGE_FINDERS`, :data:`FOCUS`). A sensor of

@@ -124,7 +124,7 @@ def parse_names(spec: str, *, source: str = "--controllers", field: str = "contr
 
 
 def check_controllers(names: Iterable[str], *, source: str, field: str = "controllers") -> None:
-    from agents.registry import UnknownController, resolve
+    from cosim.registry import UnknownController, resolve
 
     for i, name in enumerate(names):
         try:

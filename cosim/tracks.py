@@ -10,9 +10,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import os
 import subprocess
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +18,7 @@ import sumolib
 
 from cosim import paths
 from cosim.geometry import Piece, Track, mean_axis
+from cosim.io import atomic_path, write_atomic
 from cosim.paths import TRACKS_DIR
 from cosim.trackgen import GeneratedTrack
 
@@ -71,18 +70,6 @@ def _digest(files: list[Path]) -> str:
     return h.hexdigest()
 
 
-def _write_atomic(path: Path, data: bytes) -> None:
-    """Write bytes to ``path`` via a temporary file in the same folder and os.replace."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def build_net(name_or_dir: str | Path) -> Path:
     """Path of the built ``<name>.net.xml`` of a track, running netconvert only when the sources changed.
 
@@ -96,23 +83,17 @@ def build_net(name_or_dir: str | Path) -> Path:
     stamp = build / f"{src.name}.net.xml.sha256"
     if net.is_file() and stamp.is_file() and stamp.read_text().strip() == digest:
         return net
-    build.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=build, prefix=f".{src.name}.", suffix=".net.xml")
-    os.close(fd)
     cmd = [sumolib.checkBinary("netconvert"), "-n", str(files[0]), "-e", str(files[1])]
     if len(files) > 2:
         cmd += ["-x", str(files[2])]
-    cmd += ["-o", tmp, *NETCONVERT_OPTIONS]
-    try:
-        res = subprocess.run(cmd, capture_output=True, text=True, timeout=300, check=False)
-        if res.returncode != 0 or not Path(tmp).is_file() or Path(tmp).stat().st_size == 0:
+    with atomic_path(net) as tmp:
+        res = subprocess.run([*cmd, "-o", str(tmp), *NETCONVERT_OPTIONS], capture_output=True, text=True,
+                             timeout=300, check=False)
+        if res.returncode != 0 or tmp.stat().st_size == 0:
             errors = "\n".join(ln for ln in res.stderr.splitlines() if "SUMO_HOME" not in ln)
             raise TrackError(f"netconvert failed for track {src.name!r} ({files[1]}), "
                              f"exit code {res.returncode}:\n{errors.strip()}")
-        os.replace(tmp, net)
-    finally:
-        Path(tmp).unlink(missing_ok=True)
-    _write_atomic(stamp, digest.encode())
+    write_atomic(stamp, digest)
     return net
 
 

@@ -12,7 +12,7 @@ Knows nothing of RL. Each :meth:`World.step` takes a steering and an acceleratio
    projected on the track, contacts (oriented rectangles), the ray sensors, the opponent sectors, the
    other requested sensors, the collision / off-road monitor, the snapshot.
 
-What is measured follows the controller's :class:`agents.base.Requirements` (its sensors; whether SUMO
+What is measured follows the controller's :class:`cosim.control.Requirements` (its sensors; whether SUMO
 drives the ego). ``on_stage(name, seconds)``, when given, is called after every stage (a profiler's hook).
 """
 
@@ -26,9 +26,9 @@ from typing import Any, cast
 
 import numpy as np
 
-from agents.base import DEFAULT_REQUIREMENTS, Requirements
 from cosim import dynamics
 from cosim.collisions import Box, Contact, EventMonitor, check_contacts
+from cosim.control import DEFAULT_REQUIREMENTS, Requirements
 from cosim.geometry import Projection, Track
 from cosim.records import constructor
 from cosim.scenario import Scenario, check_against_track
@@ -147,7 +147,7 @@ class World:
     """One scenario's co-simulation.
 
     ``requirements`` (default: the 19 range finders, our dynamics drive the ego) is what the controller
-    needs (see :class:`agents.base.Requirements`): SUMO drives the ego when ``sumo_drives``; the ray sensors
+    needs (see :class:`cosim.control.Requirements`): SUMO drives the ego when ``sumo_drives``; the ray sensors
     listed are measured (the range finders read NaN when not listed); any other sensor listed is measured
     into ``TorcsSensors.readings``. ``on_stage``: a timing hook, see :data:`STAGES`.
     """

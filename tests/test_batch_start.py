@@ -22,7 +22,7 @@ PROBE = textwrap.dedent("""
     import os
     import sys
 
-    from agents.base import Command
+    from cosim.control import Command
     from agents.controllers import make_fusion
 
 

@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 import torch
 
-from agents.base import Controller
 from agents.ddpg import (
     DDPG,
     Actor,
@@ -34,6 +33,7 @@ from agents.ddpg import (
     subnormals_flushed,
     td_target,
 )
+from cosim.control import Controller
 from cosim.sensors import TorcsSensors, empty_opponents
 
 LAYOUT = tuple(f"x{i}" for i in range(29))

@@ -19,10 +19,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from agents.base import NOTHING_EXTRA, Command, Requirements
 from agents.controllers import load_policy, tracking_for
 from agents.ddpg import Actor, CheckpointMetadata, save_checkpoint
-from agents.registry import (
+from analysis.report import write_report
+from cosim.batch import make_jobs, run_batch
+from cosim.control import NOTHING_EXTRA, Command, Requirements
+from cosim.metrics import _METRICS, Metric, register_metric
+from cosim.observation import BASE_SENSORS, gym_torcs_sensors, observation_layout, sensors_for_layout
+from cosim.registry import (
     ControllerContext,
     UnknownController,
     controller_names,
@@ -30,10 +34,6 @@ from agents.registry import (
     make_controller,
     register,
 )
-from analysis.report import write_report
-from cosim.batch import make_jobs, run_batch
-from cosim.metrics import _METRICS, Metric, register_metric
-from cosim.observation import BASE_SENSORS, gym_torcs_sensors, observation_layout, sensors_for_layout
 from cosim.results import load
 from cosim.runner import controller_context, run_episode
 from cosim.scenario import load_scenario

@@ -20,8 +20,8 @@ MAX_GROWTH = 0.05  # RSS may grow at most 5 % after warm-up
 _COMMON = """
 import gc, json, sys, time
 import psutil
-from agents.base import NOTHING_EXTRA
-from agents.registry import make_controller
+from cosim.control import NOTHING_EXTRA
+from cosim.registry import make_controller
 from cosim.runner import controller_context
 from cosim.scenario import Scenario
 from cosim.world import World

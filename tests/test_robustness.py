@@ -16,13 +16,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from agents.apf import APFController, apf_paper
-from agents.base import NOTHING_EXTRA, Command
 from agents.controllers import FusionController, tracking_for
 from agents.ddpg import Actor, ActorInference, DDPGController
 from agents.fusion import PAPER_WEIGHTS, fuse
-from agents.registry import ControllerContext, register
 from agents.tracking import PathTrackingController
+from cosim.control import NOTHING_EXTRA, Command
 from cosim.observation import gym_torcs_sensors, observation_layout, observation_vector
+from cosim.registry import ControllerContext, register
 from cosim.runner import run_episode
 from cosim.scenario import Scenario
 from cosim.sensors import N_SECTORS, SENSOR_RANGE_M, TRACK_ANGLES_DEG, TorcsSensors, opponent_sectors

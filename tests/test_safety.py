@@ -269,7 +269,7 @@ def test_the_speed_profile_keeps_path_tracking_on_a_users_tight_net() -> None:
 @pytest.mark.parametrize("ctrl", ["fusion_safe", "fusion_profile", "tracking_profile", "idm_stanley"])
 @pytest.mark.parametrize("bad", ["track_s_m", "track_pos", "angle", "speed_x", "nearby"])
 def test_new_controllers_give_finite_commands_and_flag_broken_inputs(ctrl: str, bad: str) -> None:
-    from agents.registry import make_controller
+    from cosim.registry import make_controller
     from cosim.runner import controller_context
     from cosim.scenario import load_scenario
     from cosim.sensors import TorcsSensors, empty_opponents

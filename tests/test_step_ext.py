@@ -164,8 +164,8 @@ def test_projection_walk_is_the_python_one(name: str, monkeypatch: pytest.Monkey
 
 
 def episode(steps: int) -> list:
-    from agents.registry import make_controller
     from benchmarks.cosim_speed import bench_scenario
+    from cosim.registry import make_controller
     from cosim.runner import controller_context
 
     scn = bench_scenario(30, steps)
@@ -272,6 +272,7 @@ def test_the_observation_of_built_in_sensors_is_the_encoded_one(monkeypatch: pyt
 
 def test_the_paper_apf_sums_are_the_python_ones(monkeypatch: pytest.MonkeyPatch) -> None:
     from agents import apf
+    from cosim import kernels
 
     rng = np.random.default_rng(3)
     params = [apf.PAPER_APF, apf.APFParams(eta=2.0, min_distance_m=0.1, k_fx=3.0)]
@@ -283,7 +284,7 @@ def test_the_paper_apf_sums_are_the_python_ones(monkeypatch: pytest.MonkeyPatch)
                                                           np.inf, 250.0], k)
         cases.append(d)
     fast = [apf.apf_paper(d, p) for d in cases for p in params]
-    monkeypatch.setattr(apf, "_step", None)
+    monkeypatch.setattr(kernels, "_step", None)
     assert fast == [apf.apf_paper(d, p) for d in cases for p in params]
     assert any(r.n_vehicles for r in fast) and any(r.n_invalid for r in fast)
 

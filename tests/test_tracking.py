@@ -7,7 +7,6 @@ import math
 import numpy as np
 import pytest
 
-from agents.base import Controller
 from agents.tracking import (
     PathTrackingController,
     TrackingParams,
@@ -15,6 +14,7 @@ from agents.tracking import (
     target_speed,
     traction_slip,
 )
+from cosim.control import Controller
 from cosim.sensors import TorcsSensors, empty_opponents
 
 

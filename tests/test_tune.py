@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from agents.registry import controller_names
 from agents.safe_controllers import DEFAULT_SAFETY, load_preset
+from agents.tune import open_study, params_from_trial, preset_from_study, tune
 from cosim.cli import main
-from cosim.tune import open_study, params_from_trial, preset_from_study, tune
+from cosim.registry import controller_names
 
 
 @pytest.fixture()

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from agents.base import Requirements
+from cosim.control import Requirements
 from cosim.scenario import Scenario
 from cosim.world import World
 

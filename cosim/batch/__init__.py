@@ -26,7 +26,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from cosim import cliargs
+from cosim import cliargs, plugins
 from cosim.batch.backend import Backend, BackendUnavailable
 from cosim.batch.faults import FAULT_ENV, FAULTS, fault_for
 from cosim.batch.jobs import (
@@ -258,21 +258,21 @@ def cmd_batch(args: argparse.Namespace) -> int:
     counts = summary["status"].value_counts().to_dict() if len(summary) else {}
     print(f"wrote {Path(out) / 'summary.parquet'}: {len(summary)} runs, " +
           ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
-    if not args.no_report:
-        from analysis.report import write_report
-
-        path = write_report(out)
-        print(f"wrote {path}")
+    writer = plugins.report_writer()
+    if not args.no_report and writer is not None:
+        print(f"wrote {writer(out)}")
     bad = int(summary["status"].isin(["failed", "error"]).sum()) if len(summary) else 0
     return 0 if bad == 0 else 1
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from analysis.report import write_report
-
     if not (Path(args.dir) / "summary.parquet").is_file() and not (Path(args.dir) / "runs").is_dir():
         raise FileNotFoundError(f"{args.dir}: no batch results (summary.parquet or runs/) here")
-    print(f"wrote {write_report(args.dir)}")
+    writer = plugins.report_writer()
+    if writer is None:
+        raise FileNotFoundError(f"{args.dir}: no report writer is installed (the analysis plugin, entry point "
+                                "cosim.plugins: analysis)")
+    print(f"wrote {writer(args.dir)}")
     return 0
 
 

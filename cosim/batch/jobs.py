@@ -27,9 +27,10 @@ from typing import Any
 
 import pandas as pd
 
-from agents.registry import ControllerSource, controller_source
-from cosim import __version__
+from cosim import __version__, plugins
+from cosim.io import sha256_file
 from cosim.metrics import SUMMARY_COLUMNS
+from cosim.registry import ControllerSource, controller_source
 from cosim.runner import OutputError
 
 IDENTITY_COLUMNS: tuple[str, ...] = (
@@ -42,14 +43,6 @@ def slug(text: str, max_len: int = 60) -> str:
     """``text`` with every character but ``[A-Za-z0-9_.-]`` replaced by '_' (no leading '.'): a safe file name."""
     s = re.sub(r"[^A-Za-z0-9_.-]", "_", text)[:max_len].lstrip(".")
     return s or "_"
-
-
-def sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 @dataclass(frozen=True)
@@ -153,26 +146,26 @@ def scenario_identity(scenario: str) -> dict[str, Any]:
 
 
 def policy_identity(policy_path: str | None) -> str:
-    """sha256 of the checkpoint a run may read (the shipped policy when none is given); '' if unreadable."""
-    from agents.controllers import DEFAULT_POLICY
-
-    p = Path(policy_path) if policy_path else DEFAULT_POLICY
+    """sha256 of the checkpoint a run may read (the plugins' default policy when none is given); '' if
+    unreadable or none."""
+    files = plugins.policy_files()
+    p = Path(policy_path) if policy_path else files.default if files is not None else None
     try:
-        return sha256_file(p)
+        return sha256_file(p) if p is not None else ""
     except OSError:
         return ""
 
 
 def job_inputs(job: Job) -> JobInputs:
     """The contents ``job`` reads, for a worker that cannot rely on this machine's paths."""
-    from agents.inference import sidecar_path
-
     path, net = scenario_files(job.scenario)
-    side = sidecar_path(job.policy_path) if job.policy_path else None
+    files = plugins.policy_files()
+    sides = files.companions(Path(job.policy_path)) if job.policy_path and files is not None else []
+    side = next((p for p in sides if p.is_file()), None)
     return JobInputs(
         job.name, path.read_bytes(), (net.name, net.read_bytes()) if net is not None else None,
         Path(job.policy_path).read_bytes() if job.policy_path else None,
-        side.read_bytes() if side is not None and side.is_file() and side != Path(job.policy_path or "") else None,
+        side.read_bytes() if side is not None else None,
     )
 
 
@@ -231,7 +224,7 @@ def make_jobs(
 
 def check_policy(scenario: str, controllers: Sequence[str], policy_path: str | None) -> None:
     """Build each controller once with the batch's policy: a checkpoint they cannot use fails here, not per run."""
-    from agents.registry import make_controller
+    from cosim.registry import make_controller
     from cosim.runner import controller_context
     from cosim.scenario import load_scenario
 
@@ -266,7 +259,7 @@ class ResultWriteError(OSError):
 
 def deterministic_errors() -> tuple[type[BaseException], ...]:
     """Exceptions that mean the run itself is refused (rerunning gives the same): recorded as ``error``."""
-    from agents.inference import CheckpointError  # torch-free
+    from cosim.control import CheckpointError
     from cosim.scenario import ScenarioError
     from cosim.session import SumoError
     from cosim.tracks import TrackError

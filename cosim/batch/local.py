@@ -36,11 +36,7 @@ def _worker_main(conn: mpc.Connection) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the supervisor decides when workers stop
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # a forked worker has the supervisor's handler: not ours
     t0 = time.perf_counter()
-    import cosim.runner  # noqa: F401  (the heavy imports, once per worker)
-    from agents.registry import controller_names
-
-    controller_names()
-    for name in PRELOAD:
+    for name in PRELOAD:  # the heavy imports and the plugins, once per worker (none when forked)
         importlib.import_module(name)
     install_timers()
     # what exists now (inherited when forked) is never garbage: keep the collector off it, so it neither
@@ -69,9 +65,10 @@ def _worker_main(conn: mpc.Connection) -> None:
 
 
 START_METHOD_ENV = "COSIM_START_METHOD"
-PRELOAD = ["cosim.runner", "agents.controllers", "cosim.batch.jobs", "pyarrow.parquet"]
+PRELOAD = ["cosim.batch.preload", "cosim.batch.jobs", "pyarrow.parquet"]
 """What every worker imports before its first run (once, in the supervisor, when workers fork; in the
-forkserver otherwise): the run's code, and pyarrow's Parquet writer, which pandas imports lazily."""
+forkserver otherwise): the run's code with the plugins (:mod:`cosim.batch.preload`), and pyarrow's Parquet
+writer, which pandas imports lazily."""
 
 
 def start_method() -> str:

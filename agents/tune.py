@@ -35,7 +35,9 @@ from agents.safe_controllers import (
     params_to_toml,
     register_presets,
 )
+from cosim import plugins
 from cosim.batch import Job, make_jobs, run_batch
+from cosim.io import write_atomic
 from cosim.suites import load_suite, parse_seeds
 
 STUDY_NAME = "fusion_safe"
@@ -79,27 +81,14 @@ def defaults_as_trial(p: SafetyParams = DEFAULT_SAFETY) -> dict[str, float]:
     return values
 
 
-def impact_speeds(out: Path, jobs: list[Job]) -> dict[tuple[str, str, int], float]:
-    """Sum of the collisions' relative speeds at first contact [m/s] per run (from collisions.parquet)."""
-    from cosim.batch import run_dir
+def score(summary: pd.DataFrame) -> dict[str, float]:
+    """Per-run means of the cost's terms and the cost itself (failed runs count as one collision).
 
-    res = {}
-    for job in jobs:
-        path = run_dir(out, job) / "collisions.parquet"
-        total = 0.0
-        if path.is_file():
-            df = pd.read_parquet(path)
-            if len(df):
-                total = float(df["rel_speed_mps"].sum())
-        res[(job.scenario, job.controller, job.seed)] = total
-    return res
-
-
-def score(summary: pd.DataFrame, impacts: dict[tuple[str, str, int], float]) -> dict[str, float]:
-    """Per-run means of the cost's terms and the cost itself (failed runs count as one collision)."""
+    ``impact_speed_mps``: the sum of a run's impact speeds (summary column ``impact_speed_sum_mps``).
+    """
     s = summary.copy()
     failed = s["status"].isin(["failed", "error"])
-    s["impact_speed_mps"] = [impacts.get((r.scenario, r.controller, int(r.seed)), 0.0) for r in s.itertuples()]
+    s["impact_speed_mps"] = s["impact_speed_sum_mps"] if "impact_speed_sum_mps" in s else 0.0
     s.loc[failed, "collisions"] = s.loc[failed, "collisions"].fillna(0).clip(lower=1)
     terms = {k: float(pd.to_numeric(s[k], errors="coerce").fillna(0.0).mean()) for k in COST_WEIGHTS}
     terms["cost"] = sum(COST_WEIGHTS[k] * v for k, v in terms.items())
@@ -173,12 +162,12 @@ def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: lis
         params = params_from_trial(dict(trial.params), base_params)
         tname = f"tune_trial_{trial.number}"
         path = out / "trials" / f"{tname}.toml"
-        path.write_text(params_to_toml(tname, params, f"cosim tune trial {trial.number}"), encoding="utf-8")
+        write_atomic(path, params_to_toml(tname, params, f"cosim tune trial {trial.number}"))
         _use_presets(path)
         jobs = _jobs(train, [tname], seeds, duration_s)
         runs = out / "trial_runs" / str(trial.number)
         summary = run_batch(jobs, runs, workers=workers, progress=progress)
-        terms = score(summary, impact_speeds(runs, jobs))
+        terms = score(summary)
         kept = summary.copy()
         kept.attrs = {}  # run_batch's timing tables stay out of the file
         kept.to_parquet(out / "trials" / f"{tname}.summary.parquet", index=False)
@@ -200,8 +189,6 @@ def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: lis
 def write_report(out: Path, train: str, validate: str | None, preset: Path, name: str,
                  seeds: list[int] | None, workers: int, duration_s: float | None) -> Path:
     """Run the tuned preset, fusion_safe and the paper's fusion on both suites; ``DIR/report.md``."""
-    from analysis.report import write_report as batch_report
-
     _use_presets(preset)
     ctrls = ["fusion", "fusion_safe", name]
     lines = [f"# cosim tune: {name}", "", f"Preset: `{preset.name}` (from `study.db`). Training suite "
@@ -218,11 +205,12 @@ def write_report(out: Path, train: str, validate: str | None, preset: Path, name
         jobs = _jobs(suite, ctrls, seeds, duration_s)
         d = out / f"eval_{label}"
         summary = run_batch(jobs, d, workers=workers, progress=False)
-        batch_report(d)
-        impacts = impact_speeds(d, jobs)
+        batch_report = plugins.report_writer()
+        if batch_report is not None:
+            batch_report(d)
         rows = []
         for c in ctrls:
-            t = score(summary[summary["controller"] == c], impacts)
+            t = score(summary[summary["controller"] == c])
             g = summary[summary["controller"] == c]
             rows.append(f"| {c} | {len(g)} | {t['collisions']:.2f} | {int((g['collisions'] > 0).sum())} | "
                         f"{t['offroad_events']:.2f} | {t['impact_speed_mps']:.2f} | {t['speed_mean_mps']:.2f} | "
@@ -232,8 +220,7 @@ def write_report(out: Path, train: str, validate: str | None, preset: Path, name
                   "[m/s] | mean speed [m/s] | mean abs lateral dev [m] | cost |",
                   "|---|---|---|---|---|---|---|---|---|", *rows, "",
                   f"Per scenario: [`eval_{label}/report.md`](eval_{label}/report.md).", ""]
-    path = out / "report.md"
-    path.write_text("\n".join(lines), encoding="utf-8")
+    path = write_atomic(out / "report.md", "\n".join(lines))
     print(f"wrote {path}", file=sys.stderr)
     return path
 
