@@ -106,8 +106,8 @@ class APFResult:
 def apf_paper(opponents: np.ndarray, params: APFParams = PAPER_APF) -> APFResult:
     """The authors' sector sums (``paper`` preset) with counts; see :func:`repulsive_force_paper`.
 
-    A plain-Python loop over the 36 readings: about 3x faster than the equivalent ~10 numpy calls on an
-    array this small (the fusion calls it every step).
+    A plain-Python loop over the 36 readings (compiled when built): cheaper than numpy on an array this
+    small, and the fusion calls it every step.
     """
     d = opponents
     if type(d) is not np.ndarray or d.dtype != np.float64:

@@ -26,15 +26,11 @@ module of its own that never imports torch (workers drive with it). Checkpoints 
 and read with ``weights_only=True``; every mismatch raises :class:`CheckpointError` naming the file and what differs.
 Each save also writes the actor's numpy sidecar ``NAME.npz`` (:func:`agents.inference.write_sidecar`).
 
-Subnormal floats (:func:`flushed_subnormals`): the critic's L2 weight decay, applied through Adam, shrinks the
-weights that get no gradient from the loss (the first layer's rows of dead ReLU units and the second layer's
-columns that read them) geometrically towards 0; in float32 they come to rest at a few units of the smallest
-subnormal (1.4e-45: once a step is below half a unit, round-to-nearest returns ``w``) instead of 0, as do
-Adam's first moments of zero-gradient weights (``0.9 * m``). After 6000 updates of real training 37 % of the
-critic's second-layer weights are subnormal, and every matmul reading them runs on the CPU's slow microcode
-path (a 64x400 @ 400x300 product: 27 ms against 0.1 ms): an update becomes 10-20x slower. :meth:`DDPG.update`
-therefore runs with flush-to-zero and denormals-are-zero by default (``flush_subnormals``);
-``flush_subnormals=False`` is the exact IEEE path the shipped ``ddpg_oval.pt`` was trained with.
+Subnormal floats (:func:`flushed_subnormals`): weight decay leaves the weights that get no gradient at a few
+units of the smallest float32 subnormal instead of 0, and matmuls reading subnormals run on the CPU's slow
+path. :meth:`DDPG.update` therefore runs with flush-to-zero and denormals-are-zero by default
+(``flush_subnormals``); ``flush_subnormals=False`` is the exact IEEE path the shipped ``ddpg_oval.pt`` was
+trained with. (The figures are in the benchmark records.)
 """
 
 from __future__ import annotations
@@ -310,8 +306,8 @@ class DDPG:
                  flush_subnormals: bool = True) -> None:
         self.config = cfg = config or DDPGConfig()
         self.flush_subnormals = flush_subnormals
-        """Run :meth:`update` in :func:`flushed_subnormals` (False: exact IEEE subnormals, 10-20x slower
-        after a few thousand updates; how ``ddpg_oval.pt`` was trained)."""
+        """Run :meth:`update` in :func:`flushed_subnormals` (False: exact IEEE subnormals, much slower after
+        a few thousand updates; how ``ddpg_oval.pt`` was trained)."""
         if num_threads is not None:
             set_num_threads(num_threads)
         torch.manual_seed(cfg.seed)
@@ -323,7 +319,7 @@ class DDPG:
         self.critic_target.load_state_dict(self.critic.state_dict())
         for p in (*self.actor_target.parameters(), *self.critic_target.parameters()):
             p.requires_grad_(False)
-        # fused Adam (one kernel per step) is about 2x faster on CPU for these sizes; same maths.
+        # fused Adam: one kernel per step, the same maths
         self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.actor_lr, fused=True)
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=cfg.critic_lr,
                                            weight_decay=cfg.critic_weight_decay, fused=True)

@@ -36,6 +36,7 @@ from agents.ddpg import Actor, DDPGConfig
 from cosim.dynamics import VehicleParams
 from cosim.env import LoopTrackEnv
 from cosim.geometry import Track
+from cosim.runner import write_parquet_atomic
 from cosim.scenario import Scenario
 from cosim.trackgen import friction_speed_profile, vehicle_limits
 
@@ -200,7 +201,7 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
                      "samples": step, "fit_loss": loss, **stats, **e})
         print(f"round {rnd}: beta {beta:.3f} samples {step} loss {loss:.4f} {stats} {e} "
               f"wall {time.perf_counter() - t0:.0f} s", flush=True)
-        pd.DataFrame(rows).to_parquet(out / "log.parquet", index=False)
+        write_parquet_atomic(pd.DataFrame(rows), out / "log.parquet")
         meta = CheckpointMetadata(
             obs_layout=observation_layout(), obs_normalisation=normalisation(),
             hyperparameters=DDPGConfig(seed=seed).to_dict(), training_track=tracks, seed=seed, steps=step,

@@ -78,8 +78,8 @@ class SafetyParams:
     vehicle drifting into the ego's band counts as in its path). ``cruise_factor``: cruise speed as a share
     of the lane speed limit. ``keep_speed`` in [0, 1]: the share of the speed-keeping floor (the envelope's
     own acceleration as a lower bound, faded by the danger; 0 = the layer only bounds the fused command).
-    Defensive passing (off by default: measured, it slows the ego in the cut-in tests without avoiding
-    the collisions there, which land too close to brake for): ``cut_in_decel_mps2`` (0 = off; e.g. 7) the
+    Defensive passing (off by default: in the cut-in tests it slows the ego without avoiding the
+    collisions there, which land too close to brake for): ``cut_in_decel_mps2`` (0 = off; e.g. 7) the
     braking assumed against a slower vehicle ahead in the next lane cutting in (:func:`agents.safety.cut_in_closing_limit`, reaction ``rss_rho_s``), the
     closing-speed excess shed with time constant ``cut_in_tau_s``. Lane band: the ego's centre is kept from
     drifting beyond ``lane_width / 2 - lane_keep_margin_m`` of its lateral reference (a SUMO driver beside

@@ -38,6 +38,7 @@ from agents.safe_controllers import (
 from cosim import plugins
 from cosim.batch import Job, make_jobs, run_batch
 from cosim.io import write_atomic
+from cosim.runner import write_parquet_atomic
 from cosim.suites import load_suite, parse_seeds
 
 STUDY_NAME = "fusion_safe"
@@ -170,7 +171,7 @@ def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: lis
         terms = score(summary)
         kept = summary.copy()
         kept.attrs = {}  # run_batch's timing tables stay out of the file
-        kept.to_parquet(out / "trials" / f"{tname}.summary.parquet", index=False)
+        write_parquet_atomic(kept, out / "trials" / f"{tname}.summary.parquet")
         shutil.rmtree(runs, ignore_errors=True)  # the traces of a trial are not kept, its summary is
         for k, v in terms.items():
             trial.set_user_attr(k, v)
@@ -179,7 +180,7 @@ def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: lis
         print(f"tune: trial {trial.number}: cost {terms['cost']:.2f} (collisions {terms['collisions']:.2f}, "
               f"off-road {terms['offroad_events']:.2f}, speed {terms['speed_mean_mps']:.2f} m/s)", file=sys.stderr)
     preset = out / f"{name}.toml"
-    preset.write_text(preset_from_study(out, name), encoding="utf-8")
+    write_atomic(preset, preset_from_study(out, name))
     print(f"tune: best trial {study.best_trial.number}, cost {study.best_value:.3f} -> {preset}", file=sys.stderr)
     if evaluate:
         write_report(out, train, validate, preset, name, seeds, workers, duration_s)

@@ -25,6 +25,7 @@ from typing import Any, cast
 import numpy as np
 import pandas as pd
 
+from cosim.io import atomic_path, write_atomic
 from cosim.results import load
 from cosim.suites import load_suite
 
@@ -111,15 +112,14 @@ def write_report(dir: Path | str, suite: str = "unseen_tracks") -> Path:
     """Write ``unseen_runs.csv`` and ``unseen_report.md`` into the batch folder; returns the report."""
     dir = Path(dir)
     runs = run_table(dir, suite)
-    runs.to_csv(dir / "unseen_runs.csv", index=False)
+    with atomic_path(dir / "unseen_runs.csv") as tmp:
+        runs.to_csv(tmp, index=False)
     table = controller_table(runs)
     md = [f"# {suite}: {runs['scenario'].nunique()} generated tracks", "",
           "Over the first lap (or up to the first off-road step). Speed share: mean speed / the track's "
           "friction-limited lap speed (cosim.trackgen.friction_lap_speed).", "",
           markdown_table(table), ""]
-    path = dir / "unseen_report.md"
-    path.write_text("\n".join(md))
-    return path
+    return write_atomic(dir / "unseen_report.md", "\n".join(md))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -44,7 +44,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from cosim.runner import run_episode
 
     res = run_episode(
-        args.scenario, args.controller, seed=args.seed, out=args.out, backend=args.backend, gui=args.gui,
+        args.scenario, args.controller, seed=args.seed, out=args.out, sumo_api=args.sumo_api, gui=args.gui,
         duration_s=args.duration, policy_path=args.policy,
     )
     _print_summary(res.summary)
@@ -87,6 +87,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_freeze(args: argparse.Namespace) -> int:
+    from cosim.io import write_atomic
     from cosim.runner import check_writable
     from cosim.variation import frozen_toml
 
@@ -95,13 +96,14 @@ def cmd_freeze(args: argparse.Namespace) -> int:
         print(text, end="")
         return 0
     check_writable(Path(args.out).parent)
-    Path(args.out).write_text(text)
+    write_atomic(args.out, text)
     print(f"wrote {args.out}")
     return 0
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
     from cosim.registry import controller_names
+    from cosim.session import SUMO_APIS
 
     p = sub.add_parser("run", help="drive one episode and write trace.parquet and summary.parquet")
     p.add_argument("scenario", help="scenario name (sumo_scenarios/scenarios/NAME.toml) or a .toml path")
@@ -110,7 +112,9 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, default=None, help="output folder")
     p.add_argument("--duration", type=cliargs.duration, default=None, help="override the scenario's duration [s]")
     p.add_argument("--policy", default=None, help="DDPG checkpoint (default: the shipped policy)")
-    p.add_argument("--backend", choices=["libsumo", "traci"], default="libsumo")
+    p.add_argument("--sumo-api", "--backend", dest="sumo_api", choices=list(SUMO_APIS), default="libsumo",
+                   help="how to talk to SUMO: libsumo (in process, fast) or traci (a socket); --backend is the old "
+                        "name of this option")
     p.add_argument("--gui", action="store_true", help="watch in sumo-gui (through TraCI)")
     p.set_defaults(func=cmd_run)
 

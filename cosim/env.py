@@ -228,7 +228,7 @@ class LoopTrackEnv(gym.Env[np.ndarray, np.ndarray]):
                 scn = scn.with_overrides(ego={**scn.ego.model_dump(), "start_s_m": start})
             self.world = World(scn, seed=sumo_seed, requirements=Requirements(sensors=self.sensors),
                                gui=self.config.gui,
-                               backend="traci" if self.config.gui else "libsumo")
+                               sumo_api="traci" if self.config.gui else "libsumo")
             self._snap = self.world.reset()
         self._end.reset()
         self._collisions = 0

@@ -22,7 +22,7 @@ from __future__ import annotations
 import argparse
 import importlib
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Protocol
@@ -63,61 +63,71 @@ class PolicyFiles:
     """The files besides the checkpoint a run reads (e.g. its numpy sidecar); missing ones are skipped."""
 
 
-_COMMANDS: dict[str, Command] = {}
-_STATE: dict[str, object] = {}
-_LOADED: list[str] = []
+@dataclass(slots=True)
+class _Hooks:
+    """What the plugins registered in this process."""
+
+    commands: dict[str, Command] = field(default_factory=dict)
+    report_writer: ReportWriter | None = None
+    policy_files: PolicyFiles | None = None
+    loaded: list[str] = field(default_factory=list)
+    """The modules of the entry points run so far."""
+    done: bool = False
+    busy: bool = False
+
+
+_HOOKS = _Hooks()
 
 
 def load() -> list[str]:
     """Run every ``cosim.plugins`` entry point once in this process; returns the modules they came from."""
-    if _STATE.get("loaded") or _STATE.get("loading"):  # loading: a plugin's register() looked something up
-        return list(_LOADED)
-    _STATE["loading"] = True
+    h = _HOOKS
+    if h.done or h.busy:  # busy: a plugin's register() looked something up
+        return list(h.loaded)
+    h.busy = True
     try:
         for ep in sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda e: e.name):
             register: Callable[[], None] = ep.load()
             register()
-            if ep.module not in _LOADED:
-                _LOADED.append(ep.module)
-        _STATE["loaded"] = True  # not when a plugin raised (a wrong preset file): the next lookup says so again
+            if ep.module not in h.loaded:
+                h.loaded.append(ep.module)
+        h.done = True  # not when a plugin raised (a wrong preset file): the next lookup says so again
     finally:
-        _STATE["loading"] = False
-    return list(_LOADED)
+        h.busy = False
+    return list(h.loaded)
 
 
 def add_command(name: str, help: str, adder: str) -> None:
     """Register the subcommand ``cosim NAME`` (``adder``: ``module:function`` taking the subparsers)."""
-    _COMMANDS[name] = Command(name, help, adder)
+    _HOOKS.commands[name] = Command(name, help, adder)
 
 
 def commands() -> list[Command]:
     """The registered subcommands, in registration order."""
     load()
-    return list(_COMMANDS.values())
+    return list(_HOOKS.commands.values())
 
 
 def set_report_writer(writer: ReportWriter) -> None:
     """Register the function that writes a results folder's ``report.md``."""
-    _STATE["report_writer"] = writer
+    _HOOKS.report_writer = writer
 
 
 def report_writer() -> ReportWriter | None:
     """The registered report writer; None when no plugin provides one (results are still written)."""
     load()
-    writer = _STATE.get("report_writer")
-    return writer if callable(writer) else None  # type: ignore[return-value]
+    return _HOOKS.report_writer
 
 
 def set_policy_files(files: PolicyFiles) -> None:
     """Register where the default policy is and which files travel with a checkpoint."""
-    _STATE["policy_files"] = files
+    _HOOKS.policy_files = files
 
 
 def policy_files() -> PolicyFiles | None:
     """The registered policy files; None when no plugin provides a policy."""
     load()
-    files = _STATE.get("policy_files")
-    return files if isinstance(files, PolicyFiles) else None
+    return _HOOKS.policy_files
 
 
 __all__ = ["ENTRY_POINT_GROUP", "Command", "PolicyFiles", "ReportWriter", "add_command", "commands", "load",

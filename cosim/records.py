@@ -1,7 +1,6 @@
 """Fast constructors for the frozen records a co-simulation step builds (states, sensors, snapshots).
 
-A frozen dataclass's ``__init__`` sets each field through ``object.__setattr__``: about 0.3-0.5 us a field,
-9 us for the 18 fields of :class:`cosim.sensors.TorcsSensors`, some 20 us of every step over all its records.
+A frozen dataclass's ``__init__`` sets each field through ``object.__setattr__``, one call per field.
 :func:`constructor` gives a function with the same signature (names, defaults, default factories) that
 fills the instance's slots in one compiled call (cosim/_step.c ``record``): the same object, equal field by
 field (tested), for classes that are frozen dataclasses with ``__slots__`` and no ``__post_init__``. Without

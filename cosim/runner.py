@@ -100,7 +100,7 @@ def run_episode(
     seed: int | None = None,
     out: Path | str | None = None,
     *,
-    backend: str = "libsumo",
+    sumo_api: str = "libsumo",
     gui: bool = False,
     duration_s: float | None = None,
     policy_path: str | None = None,
@@ -122,7 +122,7 @@ def run_episode(
         scn = scn.with_overrides(duration_s=duration_s)
     t0 = time.perf_counter()
     ctrl = make_controller(controller, controller_context(scn, policy_path))
-    world = World(scn, seed=seed, requirements=ctrl.requirements, backend=backend, gui=gui)
+    world = World(scn, seed=seed, requirements=ctrl.requirements, sumo_api=sumo_api, gui=gui)
     ctrl.reset(seed)
     avoid = AvoidabilityMonitor(world.track, world.params, scn.step_length_s)
     rows: list[dict[str, object]] = []

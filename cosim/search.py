@@ -35,6 +35,7 @@ from typing import Any
 
 import pandas as pd
 
+from cosim.io import atomic_path, write_atomic
 from cosim.scenario import ScenarioError
 from cosim.variation import Distribution, Value
 
@@ -120,117 +121,155 @@ def _bounds_broken(objective: str, threshold: float) -> dict[str, Value]:
 
 def run_search(cfg: SearchConfig) -> pd.DataFrame:
     """Run (or resume) a search; returns one row per finished trial (its parameters and outcome)."""
-    import optuna
-    import tomli_w
-
-    from cosim.batch import Job, collect_summary, make_jobs, run_batch, run_dir
     from cosim.batch.local import kept_workers
-    from cosim.runner import check_writable, write_parquet_atomic
-    from cosim.scenario import load_scenario, raw_scenario, resolve_scenario_path
-    from cosim.suites import check_controllers
-    from cosim.tracks import load_track
-    from cosim.variation import find_distributions, scenario_toml
 
-    if cfg.objective not in OBJECTIVES:
-        raise ScenarioError("--objective", "objective", f"unknown {cfg.objective!r}; known: {', '.join(OBJECTIVES)}")
-    if cfg.sampler not in SAMPLERS:
-        raise ScenarioError("--sampler", "sampler", f"unknown {cfg.sampler!r}; known: {', '.join(SAMPLERS)}")
-    if cfg.budget < 1:
-        raise ScenarioError("--budget", "budget", f"needs at least 1 run (got {cfg.budget})")
-    check_controllers([cfg.controller], source="--controller", field="controller")
-    path = resolve_scenario_path(cfg.scenario)
-    nominal = load_scenario(path)
-    raw = raw_scenario(path)
-    dists = find_distributions(raw, str(path))
-    if not dists:
-        raise ScenarioError(path, "(distributions)", "nothing to search: the scenario has no distributions")
-    track = load_track(nominal.track, nominal.loop_edges)
-    threshold = cfg.threshold if cfg.threshold is not None else DEFAULT_THRESHOLDS.get(cfg.objective, track.width / 2)
-    seed = nominal.seed if cfg.seed is None else cfg.seed
-    out = Path(cfg.out)
-    db = out / STUDY_FILE
-    if db.exists() and not cfg.resume:
-        raise ScenarioError(out, "--out", f"holds a search already ({db}); give --resume to continue it")
-    check_writable(out)
-    for sub in ("trials", "found"):
-        (out / sub).mkdir(exist_ok=True)
+    search = _Search(cfg)
+    with kept_workers():  # one set of worker processes serves every round
+        search.finish_stale()
+        while search.left() > 0:
+            search.round()
+    return search.write_outputs()
 
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
-    study = optuna.create_study(
-        study_name=f"{nominal.name}__{cfg.controller}__{cfg.objective}", storage=study_storage(db),
-        direction="maximize", sampler=_sampler(cfg.sampler, seed), load_if_exists=True,
-    )
-    study.set_user_attr("scenario", str(path))
-    study.set_user_attr("controller", cfg.controller)
-    study.set_user_attr("objective", cfg.objective)
-    study.set_user_attr("sampler", cfg.sampler)
-    space = _space(dists)
-    round_size = cfg.round_size or max(4, 4 * cfg.workers)
-    state = optuna.trial.TrialState
 
-    def trial_file(number: int) -> Path:
-        return out / "trials" / f"t{number:05d}.toml"
+class _Search:
+    """One search: its checked inputs, its Optuna study and the rounds of trials run as batches."""
 
-    def finish(trials: list[Any]) -> None:
+    def __init__(self, cfg: SearchConfig) -> None:
+        import optuna
+
+        from cosim.runner import check_writable
+        from cosim.scenario import load_scenario, raw_scenario, resolve_scenario_path
+        from cosim.suites import check_controllers
+        from cosim.tracks import load_track
+        from cosim.variation import find_distributions
+
+        if cfg.objective not in OBJECTIVES:
+            raise ScenarioError("--objective", "objective", f"unknown {cfg.objective!r}; known: {', '.join(OBJECTIVES)}")
+        if cfg.sampler not in SAMPLERS:
+            raise ScenarioError("--sampler", "sampler", f"unknown {cfg.sampler!r}; known: {', '.join(SAMPLERS)}")
+        if cfg.budget < 1:
+            raise ScenarioError("--budget", "budget", f"needs at least 1 run (got {cfg.budget})")
+        check_controllers([cfg.controller], source="--controller", field="controller")
+        self.cfg = cfg
+        self.path = path = resolve_scenario_path(cfg.scenario)
+        self.nominal = nominal = load_scenario(path)
+        self.raw = raw_scenario(path)
+        dists = find_distributions(self.raw, str(path))
+        if not dists:
+            raise ScenarioError(path, "(distributions)", "nothing to search: the scenario has no distributions")
+        track = load_track(nominal.track, nominal.loop_edges)
+        self.threshold = cfg.threshold if cfg.threshold is not None else DEFAULT_THRESHOLDS.get(
+            cfg.objective, track.width / 2)
+        self.seed = nominal.seed if cfg.seed is None else cfg.seed
+        self.out = out = Path(cfg.out)
+        db = out / STUDY_FILE
+        if db.exists() and not cfg.resume:
+            raise ScenarioError(out, "--out", f"holds a search already ({db}); give --resume to continue it")
+        check_writable(out)
+        for sub in ("trials", "found"):
+            (out / sub).mkdir(exist_ok=True)
+        optuna.logging.set_verbosity(optuna.logging.WARNING)
+        self.study = study = optuna.create_study(
+            study_name=f"{nominal.name}__{cfg.controller}__{cfg.objective}", storage=study_storage(db),
+            direction="maximize", sampler=_sampler(cfg.sampler, self.seed), load_if_exists=True,
+        )
+        study.set_user_attr("scenario", str(path))
+        for key in ("controller", "objective", "sampler"):
+            study.set_user_attr(key, getattr(cfg, key))
+        self.space = _space(dists)
+        self.round_size = cfg.round_size or max(4, 4 * cfg.workers)
+        self.state = optuna.trial.TrialState
+
+    def trial_file(self, number: int) -> Path:
+        return self.out / "trials" / f"t{number:05d}.toml"
+
+    def left(self) -> int:
+        """Trials still to run (the budget less those complete or failed)."""
+        done = self.study.get_trials(deepcopy=False, states=(self.state.COMPLETE, self.state.FAIL))
+        return self.cfg.budget - len(done)
+
+    def finish_stale(self) -> None:
+        """A resumed search first finishes the trials an interrupted run had asked but not told."""
+        import optuna
+
+        stale = [t for t in self.study.get_trials(deepcopy=False, states=(self.state.RUNNING,))
+                 if self.trial_file(t.number).is_file()]
+        if stale:
+            self.finish([optuna.trial.Trial(self.study, t._trial_id) for t in stale])
+
+    def round(self) -> None:
+        """Ask a round of trials, write each one's scenario, run them as one batch and tell the study."""
+        import tomli_w
+
+        from cosim.variation import scenario_toml
+
+        cfg, raw, left = self.cfg, self.raw, self.left()
+        batch = [self.study.ask(self.space) for _ in range(min(self.round_size, left))]
+        for t in batch:
+            values = {k: t.params[k] for k in self.space}
+            raw_t = dict(raw)
+            if cfg.duration_s is not None:  # the found scenario replays the very run
+                raw_t["duration_s"] = cfg.duration_s
+            raw_t["description"] = (f"search trial {t.number} of {self.nominal.name} for {cfg.controller}: "
+                                    + str(raw.get("description", "")))
+            write_atomic(self.trial_file(t.number), scenario_toml(
+                raw_t, values, self.seed, f"{self.path.name} trial {t.number}", tomli_w.dumps))
+        self.finish(batch)
+        if cfg.progress:
+            n_fail = sum(bool(t.user_attrs.get("failed")) for t in self.study.get_trials(deepcopy=False))
+            print(f"search: {cfg.budget - left + len(batch)}/{cfg.budget} runs, {n_fail} failures", file=sys.stderr)
+
+    def finish(self, trials: list[Any]) -> None:
         """Run the trials' scenarios (runs already finished are skipped) and tell the study."""
-        files = [str(trial_file(t.number)) for t in trials]
-        jobs: list[Job] = make_jobs(files, [cfg.controller], [seed], duration_s=cfg.duration_s,
-                                    policy_path=cfg.policy_path)
-        summary = run_batch(jobs, out, workers=cfg.workers, resume=True, progress=False, note_strays=False)
+        from cosim.batch import make_jobs, run_batch, run_dir
+
+        cfg = self.cfg
+        files = [str(self.trial_file(t.number)) for t in trials]
+        jobs = make_jobs(files, [cfg.controller], [self.seed], duration_s=cfg.duration_s, policy_path=cfg.policy_path)
+        summary = run_batch(jobs, self.out, workers=cfg.workers, resume=True, progress=False, note_strays=False)
         rows = {str(r["scenario"]): r for r in summary.to_dict("records")}
         for t, job in zip(trials, jobs, strict=True):
             row = rows.get(job.scenario_name)
             if row is None or row.get("status") in ("failed", "error"):
-                study.tell(t, state=state.FAIL)
+                self.study.tell(t, state=self.state.FAIL)
                 continue
-            value, failed = score(row, cfg.objective, threshold)
+            value, failed = score(row, cfg.objective, self.threshold)
             for key in ("collisions", "impact_speed_max_mps", "min_gap_m", "min_ttc_s", "lat_dev_max_m",
                         "offroad_events", "status"):
                 v = row.get(key)
                 t.set_user_attr(key, v if isinstance(v, str) else float(v))
             t.set_user_attr("failed", bool(failed))
-            t.set_user_attr("run", str(run_dir(out, job)))
-            study.tell(t, value)
+            t.set_user_attr("run", str(run_dir(self.out, job)))
+            self.study.tell(t, value)
             if failed:
-                found = out / "found" / f"{nominal.name}_t{t.number:05d}_{cfg.controller}.toml"
-                text = trial_file(t.number).read_text()
-                bounds = tomli_w.dumps({"bounds": {cfg.controller: _bounds_broken(cfg.objective, threshold)}})
-                found.write_text(
-                    f"# found by cosim search ({cfg.sampler}, objective {cfg.objective}): {cfg.controller} "
-                    f"fails here, {cfg.objective} = {value:.3f}\n" + text.split("\n[bounds", 1)[0].rstrip()
-                    + "\n\n# what the controller should achieve here (it did not when this was found)\n" + bounds)
+                self.write_found(t.number, value)
 
-    with kept_workers():  # one set of worker processes serves every round
-        # a resumed search first finishes the trials an interrupted run had asked but not told
-        stale = [t for t in study.get_trials(deepcopy=False, states=(state.RUNNING,)) if trial_file(t.number).is_file()]
-        if stale:
-            finish([optuna.trial.Trial(study, t._trial_id) for t in stale])
-        while True:
-            done = len(study.get_trials(deepcopy=False, states=(state.COMPLETE, state.FAIL)))
-            left = cfg.budget - done
-            if left <= 0:
-                break
-            batch = [study.ask(space) for _ in range(min(round_size, left))]
-            for t in batch:
-                values = {k: t.params[k] for k in space}
-                raw_t = dict(raw)
-                if cfg.duration_s is not None:  # the found scenario replays the very run
-                    raw_t["duration_s"] = cfg.duration_s
-                raw_t["description"] = (f"search trial {t.number} of {nominal.name} for {cfg.controller}: "
-                                        + str(raw.get("description", "")))
-                trial_file(t.number).write_text(scenario_toml(raw_t, values, seed, f"{path.name} trial {t.number}",
-                                                              tomli_w.dumps))
-            finish(batch)
-            if cfg.progress:
-                n_fail = sum(bool(t.user_attrs.get("failed")) for t in study.get_trials(deepcopy=False))
-                print(f"search: {done + len(batch)}/{cfg.budget} runs, {n_fail} failures", file=sys.stderr)
-    trials = trials_frame(study)
-    all_jobs = make_jobs(sorted(str(p) for p in (out / "trials").glob("t*.toml")), [cfg.controller], [seed],
-                         duration_s=cfg.duration_s, validate=False)
-    write_parquet_atomic(collect_summary(out, all_jobs), out / "summary.parquet")
-    trials.to_csv(out / "trials.csv", index=False)
-    write_search_report(out, trials, cfg, nominal.name, threshold)
-    return trials
+    def write_found(self, number: int, value: float) -> None:
+        """``found/NAME_tNNNNN_CONTROLLER.toml``: the trial's scenario with the bounds the controller broke."""
+        import tomli_w
+
+        cfg = self.cfg
+        found = self.out / "found" / f"{self.nominal.name}_t{number:05d}_{cfg.controller}.toml"
+        text = self.trial_file(number).read_text()
+        bounds = tomli_w.dumps({"bounds": {cfg.controller: _bounds_broken(cfg.objective, self.threshold)}})
+        write_atomic(found, f"# found by cosim search ({cfg.sampler}, objective {cfg.objective}): {cfg.controller} "
+                     f"fails here, {cfg.objective} = {value:.3f}\n" + text.split("\n[bounds", 1)[0].rstrip()
+                     + "\n\n# what the controller should achieve here (it did not when this was found)\n" + bounds)
+
+    def write_outputs(self) -> pd.DataFrame:
+        """``summary.parquet`` of every trial's run, ``trials.csv`` and the search report; the trials frame."""
+        from cosim.batch import collect_summary, make_jobs
+        from cosim.runner import write_parquet_atomic
+
+        out, cfg = self.out, self.cfg
+        trials = trials_frame(self.study)
+        all_jobs = make_jobs(sorted(str(p) for p in (out / "trials").glob("t*.toml")), [cfg.controller], [self.seed],
+                             duration_s=cfg.duration_s, validate=False)
+        write_parquet_atomic(collect_summary(out, all_jobs), out / "summary.parquet")
+        with atomic_path(out / "trials.csv") as tmp:
+            trials.to_csv(tmp, index=False)
+        write_search_report(out, trials, cfg, self.nominal.name, self.threshold)
+        return trials
 
 
 def study_storage(db: Path) -> Any:
@@ -319,9 +358,7 @@ def write_search_report(out: Path, trials: pd.DataFrame, cfg: SearchConfig, name
             lines += ["## Failures (scenarios in `found/`)", "", _md(failed[show].head(30)), ""]
         lines += ["## Closest calls (highest objective without a failure)", "",
                   _md(ok[~ok["failed"]].nlargest(5, "value")[show]), ""]
-    path = out / "report.md"
-    path.write_text("\n".join(lines) + "\n")
-    return path
+    return write_atomic(out / "report.md", "\n".join(lines) + "\n")
 
 
 def _md(df: pd.DataFrame) -> str:

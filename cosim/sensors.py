@@ -180,8 +180,8 @@ def opponent_sectors(
 
     As in scr_server's ObstacleSensors: ``bearing = atan2(other - ego)`` in degrees, ``car_angle = ego yaw -
     bearing`` normalised to (-180, 180], ``sector = floor((180 + car_angle) / 10)``, reading = the smallest
-    centre-to-centre distance in the sector, capped at 200 m. Plain floats: for the 10-60 cars in range a
-    Python loop is several times faster than numpy on arrays this small.
+    centre-to-centre distance in the sector, capped at 200 m. Plain floats: cheaper than numpy for the
+    10-60 cars in range.
 
     Guards: a non-finite ego pose gives NaN in every sector (no valid reading: the APF counts them invalid);
     cars at a non-finite or far position are skipped; a huge yaw is wrapped so the angle stays finite.

@@ -127,23 +127,28 @@ def _traci_connection(traci: ModuleType, cmd: list[str], label: str) -> Any:
     raise AssertionError("unreachable")
 
 
-def _sumo_module(backend: str) -> ModuleType:
-    if backend == "libsumo":
+SUMO_APIS = ("libsumo", "traci")
+"""How the co-simulation talks to SUMO: ``libsumo`` (SUMO in this process, fast) or ``traci`` (a socket to a
+SUMO process; sumo-gui). Not to be confused with a batch's executor (``cosim batch --backend local|ray``)."""
+
+
+def _sumo_module(sumo_api: str) -> ModuleType:
+    if sumo_api == "libsumo":
         import libsumo
 
         return libsumo
-    if backend == "traci":
+    if sumo_api == "traci":
         import traci
 
         return traci
-    raise ValueError(f"unknown SUMO backend {backend!r} (libsumo or traci)")
+    raise ValueError(f"unknown SUMO API {sumo_api!r} (libsumo or traci)")
 
 
 class SumoSession:
     """One running SUMO simulation for one scenario and seed.
 
     Parameters: ``ego_length_m`` / ``ego_width_m`` size the ego's SUMO vehicle type; ``ego_by_sumo`` makes
-    SUMO's own driver models drive the ego; ``backend`` is ``libsumo`` (in process, fast) or ``traci``
+    SUMO's own driver models drive the ego; ``sumo_api`` is ``libsumo`` (in process, fast) or ``traci``
     (socket; ``gui=True`` opens sumo-gui).
     """
 
@@ -155,16 +160,16 @@ class SumoSession:
         ego_length_m: float,
         ego_width_m: float,
         ego_by_sumo: bool = False,
-        backend: str = "libsumo",
+        sumo_api: str = "libsumo",
         gui: bool = False,
     ) -> None:
         self.scenario, self.track, self.seed = scenario, track, seed
         self.ego_length, self.ego_width = ego_length_m, ego_width_m
         self.ego_by_sumo = ego_by_sumo
-        if backend not in ("libsumo", "traci"):
-            raise ValueError(f"unknown SUMO backend {backend!r} (libsumo or traci)")
-        self.requested_backend = "traci" if gui else backend
-        self.backend = self.requested_backend  # the one in use once started (see start)
+        if sumo_api not in SUMO_APIS:
+            raise ValueError(f"unknown SUMO API {sumo_api!r} (libsumo or traci)")
+        self.requested_api = "traci" if gui else sumo_api
+        self.sumo_api = self.requested_api  # the one in use once started (see start)
         self.gui = gui
         self.ts: Any = None
         self._constants: Any = None
@@ -253,11 +258,11 @@ class SumoSession:
         routes = self._write_routes(Path(self._tmp.name))
         global _libsumo_owner
         # libsumo is taken by another running session of this process: this one gets its own TraCI connection
-        self.backend = "traci" if self.requested_backend == "traci" or libsumo_in_use() else "libsumo"
-        mod = _sumo_module(self.backend)
+        self.sumo_api = "traci" if self.requested_api == "traci" or libsumo_in_use() else "libsumo"
+        mod = _sumo_module(self.sumo_api)
         self._constants = mod.constants
         try:
-            if self.backend == "traci":
+            if self.sumo_api == "traci":
                 self.ts = _traci_connection(mod, self._command(routes), f"cosim-{os.getpid()}-{next(_labels)}")
             else:
                 mod.start(self._command(routes))

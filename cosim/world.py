@@ -157,7 +157,7 @@ class World:
         scenario: Scenario,
         seed: int | None = None,
         requirements: Requirements = DEFAULT_REQUIREMENTS,
-        backend: str = "libsumo",
+        sumo_api: str = "libsumo",
         gui: bool = False,
         on_stage: StageHook | None = None,
     ) -> None:
@@ -173,7 +173,7 @@ class World:
         self.dt = scenario.step_length_s
         self.session = SumoSession(
             scenario, self.track, self.seed, self.params.length, self.params.width,
-            ego_by_sumo=self.ego_by_sumo, backend=backend, gui=gui,
+            ego_by_sumo=self.ego_by_sumo, sumo_api=sumo_api, gui=gui,
         )
         wanted: list[Sensor] = list(requirements.sensors)
         self._rays: tuple[RaySensor, ...] = tuple(x for x in wanted if isinstance(x, RaySensor))

@@ -71,7 +71,7 @@ def test_batch_gives_one_row_per_run_equal_to_a_direct_run(batch: tuple[Path, pd
 
 def _one_frame_per_row(rows: list[pd.DataFrame]) -> pd.DataFrame:
     """How the batch summary was built before (one frame per run, concatenated): the reference."""
-    from cosim.batch.jobs import IDENTITY_COLUMNS
+    from cosim.batch.job import IDENTITY_COLUMNS
 
     cols0 = [*SUMMARY_COLUMNS, *IDENTITY_COLUMNS]
     df = pd.concat([f.dropna(axis=1, how="all") for f in rows], ignore_index=True)

@@ -20,7 +20,7 @@ from pathlib import Path
 import pandas as pd
 
 from cosim.batch import make_jobs, run_batch, run_dir
-from cosim.batch.jobs import job_inputs
+from cosim.batch.job import job_inputs
 from cosim.batch.lock import LOCK_NAME
 from cosim.results import load
 

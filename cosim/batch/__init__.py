@@ -1,11 +1,12 @@
 """Batch runs: every (scenario, controller, seed) of a sweep in worker processes, crash-isolated and resumable.
 
-The pieces: the job model, a run's identity and files (:mod:`cosim.batch.jobs`), the local process pool
+The pieces: a run and its identity (:mod:`cosim.batch.job`), planning the jobs (:mod:`cosim.batch.plan`),
+one run in a worker (:mod:`cosim.batch.execute`), the run folders (:mod:`cosim.batch.store`), the local process pool
 (:mod:`cosim.batch.local`), the Ray backend (:mod:`cosim.batch.raybackend`) behind the small
 :class:`~cosim.batch.backend.Backend` protocol, fault injection (:mod:`cosim.batch.faults`) and the output
 folder's lock (:mod:`cosim.batch.lock`). This module runs a batch and holds the ``cosim batch`` command.
 
-Each run's result goes to ``out/runs/<run_id>/`` (see :mod:`cosim.batch.jobs` for the run id and the run's
+Each run's result goes to ``out/runs/<run_id>/`` (see :mod:`cosim.batch.job` for the run id and the run's
 identity). A run that crashes, hangs past the timeout or raises is recorded ``failed`` (NaN metrics, the
 reason in ``error``) and the batch goes on; a run SUMO or the scenario refuses is ``error`` (deterministic).
 
@@ -28,24 +29,22 @@ import pandas as pd
 
 from cosim import cliargs, plugins
 from cosim.batch.backend import Backend, BackendUnavailable
+from cosim.batch.execute import execute_job
 from cosim.batch.faults import FAULT_ENV, FAULTS, fault_for
-from cosim.batch.jobs import (
-    IDENTITY_COLUMNS,
-    Job,
-    JobInputs,
+from cosim.batch.job import IDENTITY_COLUMNS, Job, JobInputs
+from cosim.batch.local import LocalBackend
+from cosim.batch.lock import FolderLocked, locked_folder
+from cosim.batch.plan import dedupe, make_jobs
+from cosim.batch.raybackend import RayBackend, import_ray
+from cosim.batch.store import (
     collect_summary,
-    dedupe,
     error_summary,
-    execute_job,
     failed_summary,
     kept_run_problem,
-    make_jobs,
     run_dir,
     write_failed,
 )
-from cosim.batch.local import LocalBackend
-from cosim.batch.lock import FolderLocked, locked_folder
-from cosim.batch.raybackend import RayBackend, import_ray
+from cosim.io import atomic_path
 from cosim.runner import OutputError, check_writable
 
 DEFAULT_TIMEOUT_S = 900.0
@@ -176,7 +175,8 @@ def _run_locked(jobs: Sequence[Job], out: Path, workers: int | None, backend: st
         try:
             write_parquet_atomic(summary, out / "summary.parquet")
             if len(timings):
-                timings.to_csv(out / "timings.csv", index=False)
+                with atomic_path(out / "timings.csv") as tmp:
+                    timings.to_csv(tmp, index=False)
         except OSError as exc:
             # the per-run results are intact; only the concatenation is missing (--resume rebuilds it)
             if not stopping:

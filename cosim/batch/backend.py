@@ -6,7 +6,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Protocol
 
-from cosim.batch.jobs import Job
+from cosim.batch.job import Job
 
 OnDone = Callable[[Job, dict[str, object], dict[str, float]], None]
 """Called with (job, summary row, timings [s]) once a run's files are written."""

@@ -28,7 +28,9 @@ from pathlib import Path
 from typing import Any
 
 from cosim.batch.backend import OnDone, OnFailed
-from cosim.batch.jobs import Job, ResultWriteError, execute_job, install_timers, remove_partial
+from cosim.batch.execute import ResultWriteError, execute_job, install_timers
+from cosim.batch.job import Job
+from cosim.batch.store import remove_partial
 from cosim.runner import OutputError
 
 
@@ -65,7 +67,7 @@ def _worker_main(conn: mpc.Connection) -> None:
 
 
 START_METHOD_ENV = "COSIM_START_METHOD"
-PRELOAD = ["cosim.batch.preload", "cosim.batch.jobs", "pyarrow.parquet"]
+PRELOAD = ["cosim.batch.preload", "cosim.batch.execute", "pyarrow.parquet"]
 """What every worker imports before its first run (once, in the supervisor, when workers fork; in the
 forkserver otherwise): the run's code with the plugins (:mod:`cosim.batch.preload`), and pyarrow's Parquet
 writer, which pandas imports lazily."""
@@ -201,89 +203,109 @@ def kept_workers() -> Iterator[KeptWorkers]:
         kept.close()
 
 
-def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float | None,
-              max_tasks_per_child: int | None, on_done: OnDone, on_failed: OnFailed) -> None:
-    """Run ``jobs`` in ``workers`` crash-isolated processes; each worker writes its run's files."""
-    ctx = pool_context()
-    pending = deque(jobs)
-    pool: list[_Worker] = []
-    counter = 0
-    kept = _kept
+class _Pool:
+    """The worker processes of one :func:`run_local`: dispatch, the workers' messages, deaths, timeouts."""
 
-    def spawn() -> _Worker:
-        nonlocal counter
-        counter += 1
-        if kept is not None:
-            kept.started += 1
-        return _Worker(ctx, counter)
+    def __init__(self, out_dir: Path, timeout_s: float | None, max_tasks_per_child: int | None,
+                 on_done: OnDone, on_failed: OnFailed) -> None:
+        self.ctx, self.out_dir, self.kept = pool_context(), out_dir, _kept
+        self.timeout_s, self.max_tasks = timeout_s, max_tasks_per_child
+        self.on_done, self.on_failed = on_done, on_failed
+        self.workers: list[_Worker] = []
+        self.counter = 0
 
-    finished = False
-    try:
-        n = min(workers, len(pending))
-        pool = kept.take(n) if kept is not None else []
-        pool += [spawn() for _ in range(n - len(pool))]
-        while pending or any(w.job is not None for w in pool):
-            for w in pool:
-                if w.job is None and pending and w.alive:
-                    w.dispatch(pending.popleft(), out_dir)
-            waitables: list[Any] = [w.conn for w in pool] + [w.proc.sentinel for w in pool]
-            mpc.wait(waitables, timeout=0.2)
-            now = time.perf_counter()
-            for i, w in enumerate(pool):
-                replace_it = False
-                while True:
-                    try:
-                        if not w.conn.poll():
-                            break
-                        msg = w.conn.recv()
-                    except (EOFError, OSError):
-                        break
-                    if msg[0] == "ready":
-                        w.ready, w.start_s = True, now - w.t_spawn
-                        if w.job is not None:
-                            w.t_job = now  # the timeout counts from when the worker could start the run
-                    elif msg[0] == "write_error":
-                        raise OutputError(msg[1])
-                    elif msg[0] in ("done", "error") and w.job is not None:
-                        job, wall = w.job, now - w.t_job
-                        w.job, w.tasks = None, w.tasks + 1
-                        if msg[0] == "done":
-                            timings = dict(msg[2])
-                            timings["process_start_s"] = w.start_s if w.first_job else 0.0
-                            timings["roundtrip_s"] = wall
-                            on_done(job, msg[1], timings)
-                        else:
-                            on_failed(job, f"raised {msg[1]}", wall)
-                        w.first_job = False
-                if not w.alive:
-                    w.proc.join(1)
-                    if w.job is not None:
-                        on_failed(w.job, _signal_reason(w.proc.exitcode), now - w.t_job)
-                        w.job = None
-                    replace_it = True
-                elif w.job is not None and timeout_s is not None and w.ready and now - w.t_job > timeout_s:
-                    job = w.job
-                    w.job = None
-                    w.kill()
-                    on_failed(job, f"timed out after {timeout_s:g} s (worker killed)", now - w.t_job)
-                    replace_it = True
-                elif w.job is None and max_tasks_per_child and w.tasks >= max_tasks_per_child:
-                    w.retire()
-                    replace_it = True
-                if replace_it:
-                    with contextlib.suppress(Exception):
-                        w.conn.close()
-                    idle = sum(x.job is None and x.alive for j, x in enumerate(pool) if j != i)
-                    if len(pending) > idle:
-                        pool[i] = spawn()  # else the dead worker is dropped below
-            pool = [w for w in pool if w.alive or w.job is not None]
-            if pending and not pool:
-                pool = [spawn()]
-        finished = True
-    finally:
-        if finished and kept is not None:  # every job is done: the idle workers wait for the next batch
-            kept.idle += [w for w in pool if w.alive and w.job is None]
-            pool = [w for w in pool if w not in kept.idle]
+    def spawn(self) -> _Worker:
+        self.counter += 1
+        if self.kept is not None:
+            self.kept.started += 1
+        return _Worker(self.ctx, self.counter)
+
+    def start(self, n: int) -> None:
+        """``n`` workers: idle kept ones first, new ones for the rest."""
+        self.workers = self.kept.take(n) if self.kept is not None else []
+        self.workers += [self.spawn() for _ in range(n - len(self.workers))]
+
+    def dispatch(self, pending: deque[Job]) -> None:
+        for w in self.workers:
+            if w.job is None and pending and w.alive:
+                w.dispatch(pending.popleft(), self.out_dir)
+
+    def wait(self) -> None:
+        mpc.wait([w.conn for w in self.workers] + [w.proc.sentinel for w in self.workers], timeout=0.2)
+
+    def receive(self, w: _Worker, now: float) -> None:
+        """Handle every message ``w`` has sent: ready, a run done or raised, a failed result write."""
+        while True:
+            try:
+                if not w.conn.poll():
+                    return
+                msg = w.conn.recv()
+            except (EOFError, OSError):
+                return
+            if msg[0] == "ready":
+                w.ready, w.start_s = True, now - w.t_spawn
+                if w.job is not None:
+                    w.t_job = now  # the timeout counts from when the worker could start the run
+            elif msg[0] == "write_error":
+                raise OutputError(msg[1])
+            elif msg[0] in ("done", "error") and w.job is not None:
+                job, wall = w.job, now - w.t_job
+                w.job, w.tasks = None, w.tasks + 1
+                if msg[0] == "done":
+                    timings = dict(msg[2])
+                    timings["process_start_s"] = w.start_s if w.first_job else 0.0
+                    timings["roundtrip_s"] = wall
+                    self.on_done(job, msg[1], timings)
+                else:
+                    self.on_failed(job, f"raised {msg[1]}", wall)
+                w.first_job = False
+
+    def needs_replacing(self, w: _Worker, now: float) -> bool:
+        """Whether ``w`` is gone: dead (its run failed), past the timeout (killed) or retired after its tasks."""
+        if not w.alive:
+            w.proc.join(1)
+            if w.job is not None:
+                self.on_failed(w.job, _signal_reason(w.proc.exitcode), now - w.t_job)
+                w.job = None
+            return True
+        if w.job is not None and self.timeout_s is not None and w.ready and now - w.t_job > self.timeout_s:
+            job = w.job
+            w.job = None
+            w.kill()
+            self.on_failed(job, f"timed out after {self.timeout_s:g} s (worker killed)", now - w.t_job)
+            return True
+        if w.job is None and self.max_tasks and w.tasks >= self.max_tasks:
+            w.retire()
+            return True
+        return False
+
+    def step(self, pending: deque[Job]) -> None:
+        """Dispatch, wait up to 0.2 s, then handle every worker's messages and replace the ones gone."""
+        self.dispatch(pending)
+        self.wait()
+        now = time.perf_counter()
+        pool = self.workers
+        for i, w in enumerate(pool):
+            self.receive(w, now)
+            if self.needs_replacing(w, now):
+                with contextlib.suppress(Exception):
+                    w.conn.close()
+                idle = sum(x.job is None and x.alive for j, x in enumerate(pool) if j != i)
+                if len(pending) > idle:
+                    pool[i] = self.spawn()  # else the dead worker is dropped below
+        self.workers = [w for w in pool if w.alive or w.job is not None]
+        if pending and not self.workers:
+            self.workers = [self.spawn()]
+
+    def busy(self) -> bool:
+        return any(w.job is not None for w in self.workers)
+
+    def stop(self, finished: bool) -> None:
+        """Keep the idle workers for the next batch (when kept and ``finished``); stop the others."""
+        pool = self.workers
+        if finished and self.kept is not None:  # every job is done: the idle workers wait for the next batch
+            self.kept.idle += [w for w in pool if w.alive and w.job is None]
+            pool = [w for w in pool if w not in self.kept.idle]
         # idle workers have written everything they finished: stopping them is safe and fast (no interpreter
         # shutdown to wait for); busy ones (an interrupt) lose only their unfinished run
         for w in pool:
@@ -296,7 +318,22 @@ def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float
             with contextlib.suppress(Exception):
                 w.conn.close()
             if w.job is not None:
-                remove_partial(out_dir, w.job)  # a worker stopped mid-write leaves its temporary file
+                remove_partial(self.out_dir, w.job)  # a worker stopped mid-write leaves its temporary file
+
+
+def run_local(jobs: Sequence[Job], out_dir: Path, workers: int, timeout_s: float | None,
+              max_tasks_per_child: int | None, on_done: OnDone, on_failed: OnFailed) -> None:
+    """Run ``jobs`` in ``workers`` crash-isolated processes; each worker writes its run's files."""
+    pending = deque(jobs)
+    pool = _Pool(out_dir, timeout_s, max_tasks_per_child, on_done, on_failed)
+    finished = False
+    try:
+        pool.start(min(workers, len(pending)))
+        while pending or pool.busy():
+            pool.step(pending)
+        finished = True
+    finally:
+        pool.stop(finished)
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """The Ray backend: the same jobs as Ray tasks, on a local Ray instance or a cluster (``pip install -e .[ray]``).
 
-Each task gets the job with the contents it reads (:class:`cosim.batch.jobs.JobInputs`: the scenario file,
+Each task gets the job with the contents it reads (:class:`cosim.batch.job.JobInputs`: the scenario file,
 a user net, a policy file; put into Ray's object store once per scenario), so a worker node needs the
 ``cosim`` package but not the driver's files. The task returns the result and the driver writes it: the
 output folder only needs to exist on the driver's machine.
@@ -18,7 +18,9 @@ from pathlib import Path
 from typing import Any
 
 from cosim.batch.backend import BackendUnavailable, OnDone, OnFailed
-from cosim.batch.jobs import Job, JobInputs, execute_job, job_inputs, run_dir
+from cosim.batch.execute import execute_job
+from cosim.batch.job import Job, JobInputs, job_inputs
+from cosim.batch.store import run_dir
 from cosim.runner import OutputError
 
 
