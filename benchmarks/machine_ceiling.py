@@ -31,7 +31,7 @@ from typing import Any
 
 WORKLOADS = ("runs", "sumo", "loop")
 LOOP_CHUNK = 1_000_000
-"""Iterations of one unit of the ``loop`` workload (about 0.12 s of CPU here)."""
+"""Iterations of one unit of the ``loop`` workload (its CPU time per chunk: benchmarks/RECORDS.md)."""
 
 
 def foreign_cpu_clock() -> tuple[float, float]:

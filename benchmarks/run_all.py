@@ -2,7 +2,7 @@
 
     .venv/bin/python -m benchmarks.run_all [--quick] [--csv benchmarks/results.csv]
 
-Full run: under 10 minutes on a 2-core machine; ``--quick``: about 2 minutes (fewer steps and repeats).
+``--quick``: fewer steps and repeats; the suite's wall time is a ``machine`` row (past figures: RECORDS.md).
 Every speed figure is a ratio against a baseline measured in the same run, the repeats of the figure and its
 baseline interleaved and the median taken (shared machines are noisy: only ratios within one run count; the
 load average at the start and end is reported with the machine). Sections:
