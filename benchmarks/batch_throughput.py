@@ -15,13 +15,13 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import tempfile
 import time
 from pathlib import Path
 
 import pandas as pd
 
+from benchmarks.common import children_cpu_s, interleaved
 from benchmarks.machine_ceiling import in_processes
 from cosim.batch import make_jobs, run_batch
 
@@ -30,12 +30,11 @@ def measure(workers: int, runs: int, duration: float, controller: str, scenario:
             ok_status: tuple[str, ...] = ("ok",)) -> dict:
     """One batch of ``runs`` seeds; ``ok_status``: run statuses accepted (e.g. ``("ok", "lost")``)."""
     jobs = make_jobs([scenario], [controller], range(runs), duration_s=duration)
-    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu0 = children_cpu_s()
     t0 = time.perf_counter()
     summary = run_batch(jobs, root / f"w{workers}", workers=workers, progress=False, timeout_s=None)
     wall = time.perf_counter() - t0
-    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # the workers (joined by run_batch)
-    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
+    cpu = children_cpu_s() - cpu0  # the workers (joined by run_batch)
     assert summary["status"].isin(ok_status).all(), summary[["seed", "status", "error"]]
     t = summary.attrs["timings"]
     n = len(t)
@@ -110,7 +109,7 @@ def main() -> None:
     plain: dict[int, list[float]] = {1: [], 2: []}  # the same runs in plain processes: the machine's ceiling
     jobs = make_jobs([args.scenario], [args.controller], range(args.runs), duration_s=args.duration)
     for rep in range(args.repeat):  # interleaved, so a load change on a shared machine hits both settings
-        for w in ((1, 2) if rep % 2 == 0 else (2, 1)):
+        for w in interleaved((1, 2), rep):
             with tempfile.TemporaryDirectory(prefix="cosim-bench-") as tmp:
                 rows.append(measure(w, args.runs, args.duration, args.controller, args.scenario, Path(tmp)))
                 plain[w].append(in_processes("runs", jobs, w, Path(tmp) / "plain")["wall_s"])

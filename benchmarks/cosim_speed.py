@@ -20,9 +20,9 @@ from pathlib import Path
 import pandas as pd
 
 from agents.registry import make_controller
+from benchmarks.common import bare_sumo_seconds
 from cosim.runner import controller_context
 from cosim.scenario import Scenario, load_scenario
-from cosim.session import SumoSession
 from cosim.world import World
 
 
@@ -36,18 +36,7 @@ def bench_scenario(vehicles: int, steps: int) -> Scenario:
 
 def bare_steps_per_s(scn: Scenario, steps: int, seed: int = 0) -> float:
     """Steps per second of SUMO alone: same net, traffic and ego car (driven by SUMO), nothing else."""
-    from cosim.tracks import load_track
-
-    session = SumoSession(scn, load_track(scn.track), seed, 4.5, 1.8, ego_by_sumo=True)
-    session.start()
-    try:
-        step = session.ts.simulationStep
-        t0 = time.perf_counter()
-        for _ in range(steps):
-            step()
-        return steps / (time.perf_counter() - t0)
-    finally:
-        session.close()
+    return steps / bare_sumo_seconds(scn, steps, seed)
 
 
 def cosim_steps_per_s(scn: Scenario, steps: int, controller: str, backend: str = "libsumo", seed: int = 0) -> float:

@@ -29,6 +29,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from benchmarks.common import bare_sumo_seconds, children_cpu_s, interleaved
+
 WORKLOADS = ("runs", "sumo", "loop")
 LOOP_CHUNK = 1_000_000
 """Iterations of one unit of the ``loop`` workload (its CPU time per chunk: benchmarks/RECORDS.md)."""
@@ -63,18 +65,8 @@ def spin(n: int) -> int:
 def bare_run(scenario: str, seed: int, steps: int) -> None:
     """``steps`` bare SUMO steps of ``scenario`` (same net and traffic as its run, the ego driven by SUMO)."""
     from cosim.scenario import load_scenario
-    from cosim.session import SumoSession
-    from cosim.tracks import load_track
 
-    scn = load_scenario(scenario, seed=seed)
-    session = SumoSession(scn, load_track(scn.track, scn.loop_edges), seed, 4.5, 1.8, ego_by_sumo=True)
-    session.start()
-    try:
-        step = session.ts.simulationStep
-        for _ in range(steps):
-            step()
-    finally:
-        session.close()
+    bare_sumo_seconds(load_scenario(scenario, seed=seed), steps, seed)
 
 
 def _work(kind: str, items: Sequence[Any], out_dir: str) -> None:
@@ -101,7 +93,7 @@ def in_processes(kind: str, items: Sequence[Any], procs: int, out_dir: Path) -> 
     from cosim.batch.local import pool_context
 
     ctx = pool_context()
-    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu0 = children_cpu_s()
     t0 = time.perf_counter()
     ps = [ctx.Process(target=_work, args=(kind, list(items[i::procs]), str(out_dir / f"p{i}")))
           for i in range(procs)]
@@ -110,12 +102,16 @@ def in_processes(kind: str, items: Sequence[Any], procs: int, out_dir: Path) -> 
     for p in ps:
         p.join()
     wall = time.perf_counter() - t0
-    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = children_cpu_s() - cpu0
     bad = [p.exitcode for p in ps if p.exitcode != 0]
     if bad:
         raise RuntimeError(f"{kind}: a plain process exited with {bad[0]}")
-    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
-    return {"wall_s": wall, "cpu_s": cpu, "cpu_s_per_item": cpu / len(items), "cores_used": cpu / wall}
+    return figures(wall, cpu, len(items))
+
+
+def figures(wall: float, cpu: float, items: int) -> dict[str, float]:
+    """One sample: wall and CPU seconds of the processes, CPU per item, and the cores they got."""
+    return {"wall_s": wall, "cpu_s": cpu, "cpu_s_per_item": cpu / items, "cores_used": cpu / wall}
 
 
 def workload_items(kind: str, jobs: Sequence[Any], steps_per_run: int) -> list[Any]:
@@ -168,16 +164,14 @@ def main() -> None:
         k = 0
         for rep in range(args.repeat):
             for kind in kinds:
-                for procs in ((1, 2) if rep % 2 == 0 else (2, 1)):  # alternate the order
+                for procs in interleaved((1, 2), rep):
                     k += 1
                     if kind == "batch":
-                        cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                        cpu0 = children_cpu_s()
                         t0 = time.perf_counter()
                         run_batch(jobs, Path(tmpd) / f"b{k}", workers=procs, progress=False, timeout_s=None)
                         wall = time.perf_counter() - t0
-                        cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-                        cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
-                        m = {"wall_s": wall, "cpu_s": cpu, "cpu_s_per_item": cpu / len(jobs), "cores_used": cpu / wall}
+                        m = figures(wall, children_cpu_s() - cpu0, len(jobs))
                     else:
                         m = in_processes(kind, workload_items(kind, jobs, steps), procs, Path(tmpd) / f"r{k}")
                     samples.setdefault((kind, procs), []).append(m)

@@ -34,6 +34,7 @@ import torch
 
 from agents.ddpg import DDPG, count_subnormal, load_learner
 from agents.train import FINAL_NAME, LOG_NAME, TrainConfig, train
+from benchmarks.common import calls_per_s
 from cosim.env import LoopTrackEnv
 from cosim.observation import observation_layout
 
@@ -73,14 +74,6 @@ def fill_buffer(learner: DDPG, n: int, seed: int = 0) -> None:
                 obs, _ = env.reset(seed=seed + i + 1)
     finally:
         env.close()
-
-
-def calls_per_s(fn: Any, k: int) -> float:
-    """Calls per second of ``fn`` over ``k`` calls."""
-    t0 = time.perf_counter()
-    for _ in range(k):
-        fn()
-    return k / (time.perf_counter() - t0)
 
 
 def measure(train_steps: int = 5000, updates: int = 200, repeats: int = 3, seed: int = 0,
