@@ -151,10 +151,9 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
 
     import pandas as pd
 
-    from agents.ddpg import ActorInference, CheckpointMetadata, save_checkpoint
+    from agents.ddpg import ActorInference, save_checkpoint
     from agents.track_sets import parse_track_set
-    from agents.train import TrainConfig, code_version, evaluate_set
-    from cosim.observation import normalisation, observation_layout
+    from agents.train import TrainConfig
 
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(1)
@@ -185,31 +184,19 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
             act_all.append(ma)
         x, y = np.concatenate(obs_all), np.concatenate(act_all)
         loss = fit(actor, x, y, epochs=epochs, seed=seed + rnd)
-        inf = ActorInference.from_actor(actor)
-        e: dict[str, Any] = {}
         step = len(x)
-        for name, scns in (("train", train_scns[:eval_train_tracks]), ("heldout", held)):
-            if not scns:
-                continue
-            per, agg = evaluate_set(inf, cfg, scns, name, seed)
-            w = time.perf_counter() - t0
-            rows.extend({"kind": "eval", "step": step, "wall_s": w, "round": rnd, **r} for r in per)
-            rows.append({"kind": "eval_set", "step": step, "wall_s": w, "round": rnd, **agg})
-            e[f"{name}_completion"], e[f"{name}_speed_share"] = agg["completion"], agg["speed_share"]
-            e[f"{name}_speed_share_min"] = agg["speed_share_min"]
+        e = _evaluate_round(ActorInference.from_actor(actor), cfg, (("train", train_scns[:eval_train_tracks]),
+                                                                     ("heldout", held)), seed, rnd, step, t0, rows)
         rows.append({"kind": "round", "step": step, "wall_s": time.perf_counter() - t0, "round": rnd, "beta": beta,
                      "samples": step, "fit_loss": loss, **stats, **e})
         print(f"round {rnd}: beta {beta:.3f} samples {step} loss {loss:.4f} {stats} {e} "
               f"wall {time.perf_counter() - t0:.0f} s", flush=True)
         write_parquet_atomic(pd.DataFrame(rows), out / "log.parquet")
-        meta = CheckpointMetadata(
-            obs_layout=observation_layout(), obs_normalisation=normalisation(),
-            hyperparameters=DDPGConfig(seed=seed).to_dict(), training_track=tracks, seed=seed, steps=step,
-            code_version=code_version(),
-            extra={"method": "dagger", "round": rnd, "rounds": rounds, "steps_per_track": steps_per_track,
-                   "epochs": epochs, "heldout": heldout, "expert": expert.__dict__, "mirror": mirror,
-                   "start_speed": start_speed, "start_offset_m": start_offset_m, "family": dict(family or {}),
-                   "last_eval": e, "wall_s": time.perf_counter() - t0})
+        meta = _checkpoint_metadata(tracks, seed, step, {
+            "method": "dagger", "round": rnd, "rounds": rounds, "steps_per_track": steps_per_track,
+            "epochs": epochs, "heldout": heldout, "expert": expert.__dict__, "mirror": mirror,
+            "start_speed": start_speed, "start_offset_m": start_offset_m, "family": dict(family or {}),
+            "last_eval": e, "wall_s": time.perf_counter() - t0})
         save_checkpoint(out / f"round{rnd}.pt", actor, meta)
         key = "heldout" if held else "train"
         score = (e.get(f"{key}_completion", 0.0), e.get(f"{key}_speed_share_min", 0.0))
@@ -219,6 +206,39 @@ def dagger(tracks: str, heldout: str, out: Path, rounds: int = 3, steps_per_trac
             print(f"  best so far: round {rnd} {score}", flush=True)
     save_checkpoint(out / "final.pt", actor, meta)
     return out / "best.pt"
+
+
+def _evaluate_round(policy: Any, cfg: Any, sets: tuple[tuple[str, list[Scenario]], ...], seed: int, rnd: int,
+                    step: int, t0: float, rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """One greedy lap on each track of each named set (:func:`agents.train.evaluate_set`); the per-track and
+    per-set rows go to ``rows``; returns the sets' completion and speed shares (``train_completion``, ...)."""
+    import time
+
+    from agents.train import evaluate_set
+
+    e: dict[str, Any] = {}
+    for name, scns in sets:
+        if not scns:
+            continue
+        per, agg = evaluate_set(policy, cfg, scns, name, seed)
+        w = time.perf_counter() - t0
+        rows.extend({"kind": "eval", "step": step, "wall_s": w, "round": rnd, **r} for r in per)
+        rows.append({"kind": "eval_set", "step": step, "wall_s": w, "round": rnd, **agg})
+        e[f"{name}_completion"], e[f"{name}_speed_share"] = agg["completion"], agg["speed_share"]
+        e[f"{name}_speed_share_min"] = agg["speed_share_min"]
+    return e
+
+
+def _checkpoint_metadata(tracks: str, seed: int, step: int, extra: dict[str, Any]) -> Any:
+    """The metadata of a DAgger checkpoint: the observation layout, the DDPG defaults and ``extra``."""
+    from agents.ddpg import CheckpointMetadata
+    from agents.train import code_version
+    from cosim.observation import normalisation, observation_layout
+
+    return CheckpointMetadata(
+        obs_layout=observation_layout(), obs_normalisation=normalisation(),
+        hyperparameters=DDPGConfig(seed=seed).to_dict(), training_track=tracks, seed=seed, steps=step,
+        code_version=code_version(), extra=extra)
 
 
 def collect_mixed(scenarios: list[Scenario], policy: Any, steps_per_track: int, seed: int,

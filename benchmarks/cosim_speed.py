@@ -19,8 +19,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from agents.registry import make_controller
 from benchmarks.common import bare_sumo_seconds
+from cosim.registry import make_controller
 from cosim.runner import controller_context
 from cosim.scenario import Scenario, load_scenario
 from cosim.world import World

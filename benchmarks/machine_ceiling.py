@@ -5,7 +5,7 @@
 A batch's 2-vs-1 speed-up can be no better than what two independent processes get on this machine. Three
 workloads, each split into a fixed share per process (``items[i::procs]``, no supervisor, no pipes):
 
-- ``runs``: the batch's own runs (:func:`cosim.batch.jobs.execute_job`, result files written), the ceiling
+- ``runs``: the batch's own runs (:func:`cosim.batch.execute.execute_job`, result files written), the ceiling
   for the batch itself;
 - ``sumo``: bare libsumo stepping of the same traffic (SUMO alone, the ego driven by SUMO);
 - ``loop``: a tight pure-Python integer loop: almost no memory traffic, so it shows what the cores give when
@@ -72,7 +72,7 @@ def bare_run(scenario: str, seed: int, steps: int) -> None:
 def _work(kind: str, items: Sequence[Any], out_dir: str) -> None:
     """One plain process's share of a workload (module level: a forkserver child imports it)."""
     if kind == "runs":
-        from cosim.batch.jobs import execute_job
+        from cosim.batch.execute import execute_job
 
         for job in items:
             execute_job(job, out_dir)

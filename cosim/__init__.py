@@ -4,6 +4,9 @@ The world model (session, geometry, dynamics, sensors, collisions) never imports
 ``cosim.env`` is a thin gymnasium layer over it. ``import cosim`` registers ``cosim/LoopTrack-v0`` with
 gymnasium by its entry-point string (``cosim.env:LoopTrackEnv``), so the env module (and torch, SUMO) is
 loaded only when the env is made; without gymnasium installed nothing is registered.
+
+``cosim`` never imports ``agents`` or ``analysis``: the controller contract (:mod:`cosim.control`) and the
+registry (:mod:`cosim.registry`) live here, and the layers above register through :mod:`cosim.plugins`.
 """
 
 __version__ = "0.1.0"

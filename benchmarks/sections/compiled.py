@@ -34,10 +34,9 @@ def numpy_rays() -> Iterator[None]:
 
 def step_users() -> list[Any]:
     """The modules that call the compiled step arithmetic (cosim/_step.c); empty when it is not built."""
-    from agents import apf, inference
-    from cosim import collisions, dynamics, geometry, observation, sensors, session, world
+    from cosim import collisions, dynamics, geometry, kernels, observation, sensors, session, world
 
-    mods = [dynamics, collisions, sensors, world, geometry, session, observation, apf, inference]
+    mods = [dynamics, collisions, sensors, world, geometry, session, observation, kernels]
     return mods if all(getattr(m, "_step", None) is not None for m in mods) else []
 
 

@@ -25,8 +25,8 @@ Parts = dict[str, tuple[Callable[[list], np.ndarray], list]]
 
 def record_sensors(steps: int, vehicles: int) -> list:
     """TORCS sensor snapshots of a real fusion run with ``vehicles`` background cars."""
-    from agents.registry import make_controller
     from benchmarks.cosim_speed import bench_scenario
+    from cosim.registry import make_controller
     from cosim.runner import controller_context
     from cosim.world import World
 
@@ -62,8 +62,8 @@ def timed_parts(sensors: list, steps: int) -> Parts:
     from agents.apf import apf_paper
     from agents.controllers import tracking_for
     from agents.fusion import fuse
-    from agents.registry import make_controller
     from benchmarks.cosim_speed import bench_scenario
+    from cosim.registry import make_controller
     from cosim.runner import controller_context
 
     ctx = controller_context(bench_scenario(PROFILE_VEHICLES, steps))

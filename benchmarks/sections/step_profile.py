@@ -47,8 +47,8 @@ def profiled_run(steps: int, seed: int = 0, record: list | None = None,
     backwards); the controller, the row and the end checks are timed here. Returns (seconds per part summed
     over the steps, wall seconds of the loop, the trace rows).
     """
-    from agents.registry import make_controller
     from benchmarks.cosim_speed import bench_scenario
+    from cosim.registry import make_controller
     from cosim.runner import BACKWARDS_S, LOST_TRACK_POS, _row, controller_context
     from cosim.world import STAGES, World
 
@@ -108,8 +108,8 @@ def moved_ego_sumo_only(track_poses: list[tuple[float, float, float, float]], se
     subscription and runs the controller on the recorded snapshot: the least a co-simulation step can do (SUMO
     must place the ego, the ego must see its neighbours, the controller must decide), with no world around it.
     """
-    from agents.registry import make_controller
     from benchmarks.cosim_speed import bench_scenario
+    from cosim.registry import make_controller
     from cosim.runner import controller_context
     from cosim.session import SumoSession
     from cosim.tracks import load_track

@@ -28,14 +28,14 @@ from pathlib import Path
 import pandas as pd
 
 from cosim import cliargs, plugins
-from cosim.batch.backend import Backend, BackendUnavailable
+from cosim.batch.backend import BACKENDS, Backend, BackendOptions, BackendUnavailable, make_backend
 from cosim.batch.execute import execute_job
 from cosim.batch.faults import FAULT_ENV, FAULTS, fault_for
 from cosim.batch.job import IDENTITY_COLUMNS, Job, JobInputs
 from cosim.batch.local import LocalBackend
 from cosim.batch.lock import FolderLocked, locked_folder
 from cosim.batch.plan import dedupe, make_jobs
-from cosim.batch.raybackend import RayBackend, import_ray
+from cosim.batch.raybackend import RayBackend
 from cosim.batch.store import (
     collect_summary,
     error_summary,
@@ -77,15 +77,11 @@ def run_batch(
     with ``resume``, say which run folders of ``out_dir`` belong to none of ``jobs`` (a search's rounds share
     one folder, so it turns this off).
     """
-    if backend not in ("local", "ray"):
-        raise ValueError(f"unknown backend {backend!r}; known: local, ray")
-    if backend == "ray":
-        import_ray()
+    runner = make_backend(backend, BackendOptions(workers, ray_address, max_tasks_per_child))
     out = Path(out_dir).absolute()  # pyarrow reads a relative "exp:1/..." as a URL
     check_writable(out)
     with locked_folder(out):
-        return _run_locked(jobs, out, workers, backend, ray_address, timeout_s, resume, progress,
-                           max_tasks_per_child, note_strays)
+        return _run_locked(jobs, out, runner, timeout_s, resume, progress, note_strays)
 
 
 def resume_plan(out: Path, jobs: Sequence[Job]) -> tuple[list[Job], dict[str, list[str]]]:
@@ -102,28 +98,10 @@ def resume_plan(out: Path, jobs: Sequence[Job]) -> tuple[list[Job], dict[str, li
     return todo, why
 
 
-def _run_locked(jobs: Sequence[Job], out: Path, workers: int | None, backend: str, ray_address: str | None,
-                timeout_s: float | None, resume: bool, progress: bool,
-                max_tasks_per_child: int | None, note_strays: bool = True) -> pd.DataFrame:
+def _run_locked(jobs: Sequence[Job], out: Path, runner: Backend, timeout_s: float | None, resume: bool,
+                progress: bool, note_strays: bool = True) -> pd.DataFrame:
     jobs = dedupe(jobs)
-    n_workers = workers or os.cpu_count() or 1
-    todo = list(jobs)
-    if resume:
-        todo, why = resume_plan(out, jobs)
-        for reason, ids in why.items():
-            print(f"resume: rerunning {len(ids)} run(s): {reason}: {', '.join(ids[:3])}"
-                  f"{', ...' if len(ids) > 3 else ''}", file=sys.stderr)
-        known = {j.run_id for j in jobs}
-        strays = [d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known] if note_strays else []
-        if strays:
-            print(f"resume: {len(strays)} run folder(s) in {out / 'runs'} belong to other inputs (a changed "
-                  f"scenario file?) and are left out of the summary: {', '.join(strays[:3])}"
-                  f"{', ...' if len(strays) > 3 else ''}", file=sys.stderr)
-    runner: Backend
-    if backend == "local":
-        runner = LocalBackend(n_workers, max_tasks_per_child)
-    else:
-        runner = RayBackend(workers, ray_address)
+    todo = _resumed(out, jobs, note_strays) if resume else list(jobs)
     n_failed = 0
     timing_rows: list[dict[str, object]] = []
 
@@ -183,6 +161,21 @@ def _run_locked(jobs: Sequence[Job], out: Path, workers: int | None, backend: st
                 raise OutputError(f"writing {out / 'summary.parquet'} failed: {exc}") from None
     summary.attrs["timings"] = timings
     return summary
+
+
+def _resumed(out: Path, jobs: list[Job], note_strays: bool) -> list[Job]:
+    """The jobs ``--resume`` runs again (saying why), noting run folders that belong to other inputs."""
+    todo, why = resume_plan(out, jobs)
+    for reason, ids in why.items():
+        print(f"resume: rerunning {len(ids)} run(s): {reason}: {', '.join(ids[:3])}"
+              f"{', ...' if len(ids) > 3 else ''}", file=sys.stderr)
+    known = {j.run_id for j in jobs}
+    strays = [d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known] if note_strays else []
+    if strays:
+        print(f"resume: {len(strays)} run folder(s) in {out / 'runs'} belong to other inputs (a changed "
+              f"scenario file?) and are left out of the summary: {', '.join(strays[:3])}"
+              f"{', ...' if len(strays) > 3 else ''}", file=sys.stderr)
+    return todo
 
 
 def _in_main_thread() -> bool:
@@ -293,7 +286,7 @@ def add_batch_commands(sub: argparse._SubParsersAction) -> None:
                    help="keep runs already finished in the output folder with the same inputs; rerun the rest")
     p.add_argument("--timeout", type=cliargs.nonneg_float, default=DEFAULT_TIMEOUT_S,
                    help=f"per-run timeout [s] (default {DEFAULT_TIMEOUT_S:g}; 0 = none)")
-    p.add_argument("--backend", choices=["local", "ray"], default="local")
+    p.add_argument("--backend", choices=list(BACKENDS), default="local", help="where the runs execute")
     p.add_argument("--address", default=None, help="Ray cluster address (default: a local Ray instance)")
     p.add_argument("--duration", type=cliargs.duration, default=None, help="override every scenario's duration [s]")
     p.add_argument("--policy", default=None, help="DDPG checkpoint for fusion/ddpg (default: the shipped one)")
