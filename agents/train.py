@@ -79,11 +79,10 @@ from agents.ddpg import (
 )
 from agents.track_sets import TrackSampler, parse_track_set
 from cosim import __version__ as COSIM_VERSION
-from cosim import cliargs
+from cosim import cliargs, rules
 from cosim.dynamics import VehicleParams
 from cosim.env import LoopTrackEnv
 from cosim.observation import normalisation, observation_layout
-from cosim.rules import PAPER_REWARD_SCALE_KMH as REWARD_SCALE_KMH
 from cosim.scenario import Scenario, ScenarioError, load_scenario
 from cosim.trackgen import GeneratedTrack, friction_lap_speed
 from cosim.tracks import load_track
@@ -165,7 +164,7 @@ class TrainConfig:
     max_wall_s: float = 0.0
     """Stop training (at an episode's end) once this much wall time has passed, evaluations included
     (0 = no limit; ``steps`` still bounds the run)."""
-    # -- reward shaping (deviation; all 0 = the paper's reward speedX*cos(angle)/150)
+    # -- reward shaping (deviation; all 0 = the paper's reward): the weights of cosim.rules.RewardShaping
     side_weight: float = 0.0
     """Subtract ``side_weight * speedX*|sin(angle)|/150`` (speed across the track axis)."""
     track_pos_weight: float = 0.0
@@ -192,6 +191,11 @@ class TrainConfig:
     def ddpg_config(self) -> DDPGConfig:
         d = {"seed": self.seed, "learning_starts": self.learning_starts, **self.ddpg}
         return DDPGConfig.from_dict(d)
+
+    def shaping(self) -> rules.RewardShaping:
+        """The reward shaping of this run (:class:`cosim.rules.RewardShaping`; all 0 = the paper's reward)."""
+        return rules.RewardShaping(side=self.side_weight, track_pos=self.track_pos_weight,
+                                   terminal=self.terminal_penalty)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -298,19 +302,9 @@ def _eval_score(e: dict[str, Any]) -> tuple[float, float]:
 
 # --------------------------------------------------------------------------------------------- across tracks
 def shaped_reward(cfg: TrainConfig, reward: float, info: dict[str, Any], terminated: bool) -> float:
-    """The paper's reward ``speedX*cos(angle)/150`` less the shaping terms of ``cfg`` (all 0: unchanged).
-
-    ``r = v cos(angle) - side_weight v |sin(angle)| - track_pos_weight v |trackPos|`` (v = speedX in km/h,
-    over 150), minus ``terminal_penalty`` when the episode ends off the road or facing backwards.
-    """
-    if not (cfg.side_weight or cfg.track_pos_weight or cfg.terminal_penalty):
-        return reward
-    v = float(info["speedX"]) / REWARD_SCALE_KMH
-    r = reward - cfg.side_weight * v * abs(math.sin(float(info["angle"])))
-    r -= cfg.track_pos_weight * v * abs(float(info["trackPos"]))
-    if terminated and ("offroad" in info["termination"] or "backwards" in info["termination"]):
-        r -= cfg.terminal_penalty
-    return r
+    """The env's step reward less the run's shaping terms (:func:`cosim.rules.shaped_reward`; all 0: unchanged)."""
+    return rules.shaped_reward(reward, cfg.shaping(), float(info["speedX"]), float(info["angle"]),
+                               float(info["trackPos"]), info["termination"] if terminated else "")
 
 
 @dataclass

@@ -30,6 +30,7 @@ their own SUMO over TraCI (``cosim.session``), so ``SyncVectorEnv`` works; ``Asy
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from collections.abc import Sequence
@@ -38,7 +39,7 @@ from typing import Any, Literal
 
 import gymnasium as gym
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model
 
 from agents.base import Requirements
 from cosim import rules
@@ -56,14 +57,21 @@ class _Frozen(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
-class RewardConfig(_Frozen):
-    """Weights of the reward terms (:mod:`cosim.rules`); the default is the paper's reward."""
+def _weights_model() -> type[_Frozen]:
+    """A pydantic model of the fields of :class:`cosim.rules.RewardWeights`: finite floats, same defaults."""
+    spec: dict[str, Any] = {
+        f.name: (float, Field(default=f.default, allow_inf_nan=False, description=f.metadata.get("doc")))
+        for f in dataclasses.fields(rules.RewardWeights)
+    }
+    return create_model("RewardConfig", __base__=_Frozen, **spec)
 
-    progress: float = Field(default=1.0, allow_inf_nan=False, description="speed along the track / 150 km/h")
-    speed: float = Field(default=0.0, allow_inf_nan=False, description="speed along the car's axis / 150 km/h")
-    lateral: float = Field(default=0.0, allow_inf_nan=False, description="-|trackPos| (lateral deviation)")
-    collision: float = Field(default=0.0, allow_inf_nan=False, description="-1 when a collision starts")
-    offroad: float = Field(default=0.0, allow_inf_nan=False, description="-1 when the ego leaves the road")
+
+class RewardConfig(_weights_model()):  # type: ignore[misc]  # fields built from rules.RewardWeights
+    """Weights of the reward terms, validated: the fields of :class:`cosim.rules.RewardWeights`; the default
+    is the paper's reward."""
+
+    def weights(self) -> rules.RewardWeights:
+        return rules.RewardWeights(**self.model_dump())
 
 
 class ObservationConfig(_Frozen):
@@ -100,7 +108,7 @@ class EnvConfig(_Frozen):
     gui: bool = Field(default=False, description="watch in sumo-gui (TraCI)")
 
     def weights(self) -> rules.RewardWeights:
-        return rules.RewardWeights(**self.reward.model_dump())
+        return self.reward.weights()
 
     def end_rule(self) -> rules.EpisodeEnd:
         ep = self.episode

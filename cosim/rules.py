@@ -16,6 +16,11 @@ Further terms, all off by default so that the default reward is exactly the pape
     r_offroad   = -1 on the step the ego leaves the road
     r = sum_k w_k r_k                                (weights w_k: :class:`RewardWeights`)
 
+Training may shape the reward further (:class:`RewardShaping`, a deviation, off by default; v = speedX / 150):
+
+    r_shaped = r - w_side v |sin(angle)| - w_track_pos v |trackPos| - w_terminal [the episode ends off the
+               road or facing backwards]                                 (:func:`shaped_reward`)
+
 An episode ends (:func:`end_reasons`) when the ego is off the road beyond ``offroad_track_pos``, has faced
 backwards for ``backwards_s``, collides (if ``on_collision``), or makes less than ``no_progress_kmh``
 along the track after ``warmup_s``. :data:`TRAINING_END` is gym_torcs's rule, which the paper trains
@@ -26,7 +31,7 @@ ends only when the ego is lost).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -47,13 +52,16 @@ def paper_reward(speed_x_kmh: float, angle_rad: float) -> float:
 
 @dataclass(frozen=True, slots=True)
 class RewardWeights:
-    """Weights ``w_k`` of the reward terms (dimensionless). The default is the paper's reward."""
+    """Weights ``w_k`` of the reward terms (dimensionless). The default is the paper's reward.
 
-    progress: float = 1.0
-    speed: float = 0.0
-    lateral: float = 0.0
-    collision: float = 0.0
-    offroad: float = 0.0
+    The one list of the terms: the env's ``config["reward"]`` (:class:`cosim.env.RewardConfig`) is built from
+    these fields, their defaults and their ``metadata["doc"]``."""
+
+    progress: float = field(default=1.0, metadata={"doc": "speed along the track / 150 km/h"})
+    speed: float = field(default=0.0, metadata={"doc": "speed along the car's axis / 150 km/h"})
+    lateral: float = field(default=0.0, metadata={"doc": "-|trackPos| (lateral deviation)"})
+    collision: float = field(default=0.0, metadata={"doc": "-1 when a collision starts"})
+    offroad: float = field(default=0.0, metadata={"doc": "-1 when the ego leaves the road"})
 
 
 PAPER_REWARD = RewardWeights()
@@ -79,6 +87,35 @@ def reward(terms: dict[str, float], weights: RewardWeights = PAPER_REWARD) -> fl
         if w != 0.0:
             total += w * terms[f.name]
     return total
+
+
+@dataclass(frozen=True, slots=True)
+class RewardShaping:
+    """Weights of the training-only shaping penalties (``cosim train``); all 0, the default, leaves the reward as it is."""
+
+    side: float = 0.0
+    """Times ``speedX |sin(angle)| / 150``: speed across the track axis."""
+    track_pos: float = 0.0
+    """Times ``speedX |trackPos| / 150``: speed while off the axis."""
+    terminal: float = 0.0
+    """Once, on the step an episode ends for one of :data:`LOST_REASONS`."""
+
+
+LOST_REASONS = ("offroad", "backwards")  # end reasons that pay the terminal shaping penalty
+
+
+def shaped_reward(reward: float, shaping: RewardShaping, speed_x_kmh: float, angle_rad: float, track_pos: float,
+                  end_reasons: str = "") -> float:
+    """``reward`` less the shaping penalties of one step (see the module docstring); ``end_reasons``: why the
+    episode ends at this step, comma-joined as the env's ``info["termination"]`` ("" while it goes on)."""
+    if not (shaping.side or shaping.track_pos or shaping.terminal):
+        return reward
+    v = speed_x_kmh / PAPER_REWARD_SCALE_KMH
+    r = reward - shaping.side * v * abs(math.sin(angle_rad))
+    r -= shaping.track_pos * v * abs(track_pos)
+    if any(k in end_reasons for k in LOST_REASONS):
+        r -= shaping.terminal
+    return r
 
 
 @dataclass(frozen=True, slots=True)

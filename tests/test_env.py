@@ -130,6 +130,20 @@ def test_config_error_is_one_line() -> None:
     assert defaults["observation"]["opponents"] is None and defaults["gui"] is False
 
 
+def test_reward_config_is_built_from_the_rules_weights() -> None:
+    """One list of reward terms: the env's reward config has exactly the fields and defaults of
+    :class:`cosim.rules.RewardWeights`, and gives those weights."""
+    import dataclasses
+
+    from cosim import rules
+    from cosim.env import EnvConfig, RewardConfig
+
+    weights = {f.name: f.default for f in dataclasses.fields(rules.RewardWeights)}
+    assert RewardConfig().model_dump() == weights
+    assert EnvConfig().weights() == rules.PAPER_REWARD
+    assert EnvConfig.model_validate({"reward": {"lateral": 0.5}}).weights() == rules.RewardWeights(lateral=0.5)
+
+
 def test_reset_options_set_the_start_and_warn_on_unknown_keys() -> None:
     env = LoopTrackEnv("oval_empty")
     try:
