@@ -62,19 +62,15 @@ def _small_cfg(steps: int, **kw) -> TrainConfig:  # noqa: ANN003
 def test_short_training_beats_untrained(tmp_path: Path) -> None:
     """Budget: 15000 env steps (14000 updates) on the oval from random starts, with the shipped recipe (5000
     exploration steps, tau 0.01, noise decaying over 50000 steps) and a greedy evaluation every 2500 steps,
-    the best kept as ``best.pt`` (what ``cosim train`` does). Measured: 93-107 s on this shared 2-core machine
-    (load average 1-2); about 9 min with the exact-subnormal learner of before.
+    the best kept as ``best.pt`` (what ``cosim train`` does).
 
     The untrained actor (same seed, so the same initial weights) coasts with near-zero steer and accel; the
     run's best policy must earn a mean greedy return (4 random starts, none of them the evaluations' start,
     40 s episodes) at least 2x the untrained one's and at least 15 more, i.e. it keeps the car on the road
     and drives faster for longer. A learner whose actor never updates (``critic_warmup_updates`` = 1e9)
-    keeps the untrained actor and fails (measured: 9.02 against 9.02).
+    keeps the untrained actor and fails.
 
-    ``best.pt``, not the last policy: at 15000 steps DDPG's last policy is not yet stable. Seeds 0-5 with
-    this budget (subnormals flushed, the default; the training is that of a run without evaluations),
-    untrained 8.9-9.3: last policy 1.5, 159, 168, 135, 106, 43; best 55, 166, 168, 139, 106, 43 (the bar:
-    about 24).
+    ``best.pt``, not the last policy: at 15000 steps DDPG's last policy is not yet stable.
     """
     cfg = _small_cfg(15000, random_steps=5000, learning_starts=1000, eps_decay_steps=50_000, episode_s=60.0,
                      eval_every=2500)
@@ -192,11 +188,8 @@ def test_evaluation_leaves_training_unchanged(tmp_path: Path) -> None:
     env's simulation and episode go on untouched.
 
     Brake blocks are frequent here (``brake_prob`` 0.2) so that many episodes end by no progress right at the
-    5 s warm-up: there the episode clock (SUMO time since the episode began, in floats) decided the episode's
-    length by its last bit, and it depended on how long the training SUMO had run. An evaluation used to close
-    the training SUMO (libsumo holds one simulation per process) and the next episode started a new one at
-    t = 0. Measured on that code: episode 12 (after the evaluation at step 400) ended one step sooner with
-    evaluations every 200 steps (50 steps, not 51), and the runs parted from there.
+    5 s warm-up, where the episode clock (SUMO time, in floats) decides the episode's length by its last bit:
+    an evaluation that disturbed the training SUMO would change the run.
     """
     runs = {e: train(_small_cfg(1500, random_steps=700, learning_starts=300, brake_prob=0.2, eval_every=e,
                                 eval_duration_s=5.0), tmp_path / f"every{e}")

@@ -123,7 +123,7 @@ EASY = {"length_m": (500.0, 650.0), "corners": (4, 5), "min_radius_m": (40.0, 60
 @pytest.mark.learning
 def test_heldout_completion_rises(tmp_path: Path) -> None:
     """Budget: DAgger (agents.imitation, the method of ddpg_multitrack.pt), 2 rounds of 150 steps on each of
-    30 generated tracks of an easy family (R >= 40 m, 3 lanes), about 1-2 min here. The untrained actor
+    30 generated tracks of an easy family (R >= 40 m, 3 lanes). The untrained actor
     completes no lap on the 3 held-out tracks of that family; afterwards it must complete at least one.
     Like every learning test this CAN fail on a bad draw; it asserts a rise, not a level."""
     from agents.ddpg import ActorInference
