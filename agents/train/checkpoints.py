@@ -4,9 +4,7 @@ checkpoint metadata, and atomic writes of the log and the summary."""
 from __future__ import annotations
 
 import json
-import os
 import subprocess
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -17,6 +15,7 @@ import torch
 from agents.ddpg import DDPG, CheckpointMetadata, load_checkpoint, load_learner
 from agents.train.config import TrainConfig
 from cosim import __version__ as COSIM_VERSION
+from cosim.io import write_atomic
 from cosim.observation import normalisation, observation_layout
 
 LOG_NAME = "log.parquet"
@@ -94,21 +93,6 @@ def resumed_start(cfg: TrainConfig, resume: Path, out: Path) -> Start:
     return start
 
 
-def write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        df.to_parquet(tmp, index=False)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def write_json_atomic(obj: Any, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    with os.fdopen(fd, "w") as f:
-        json.dump(obj, f, indent=2, default=str)
-    os.replace(tmp, path)
+    """``obj`` as indented JSON (non-JSON values as their str), written atomically."""
+    write_atomic(path, json.dumps(obj, indent=2, default=str))

@@ -26,7 +26,6 @@ from agents.train.checkpoints import (
     new_start,
     resumed_start,
     write_json_atomic,
-    write_parquet_atomic,
 )
 from agents.train.config import TrainConfig
 from agents.train.evaluation import eval_score, evaluate, evaluate_set, set_score
@@ -34,6 +33,7 @@ from agents.train.exploration import Exploration, episode_seed
 from agents.train.tracks import TrackSets
 from cosim import rules
 from cosim.env import LoopTrackEnv
+from cosim.runner import write_parquet_atomic
 from cosim.scenario import Scenario
 
 if TYPE_CHECKING:
