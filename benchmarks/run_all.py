@@ -171,7 +171,7 @@ def describe_machine(res: Results) -> None:
 # --------------------------------------------------------------------------------------------- 1. co-sim
 def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
     from benchmarks.cosim_speed import bare_steps_per_s, bench_scenario, cosim_steps_per_s
-    from cosim import geometry
+    from cosim.geometry import rays as geometry  # the range finders' module (its _rays)
 
     steps = cfg.cosim_steps
     runs: dict[int, dict[str, list[float]]] = {n: {"bare": [], "cosim": [], "traci": [], "numpy_rays": [],
@@ -221,7 +221,8 @@ def section_cosim(res: Results, cfg: Settings) -> dict[int, dict[str, float]]:
 def _step_users() -> list[Any]:
     """The modules that call the compiled step arithmetic (cosim/_step.c); empty when it is not built."""
     from agents import apf, inference
-    from cosim import collisions, dynamics, geometry, observation, sensors, session, world
+    from cosim import collisions, dynamics, observation, sensors, session, world
+    from cosim.geometry import frame as geometry  # the projection walk's module (its _step, _new_projection)
 
     mods = [dynamics, collisions, sensors, world, geometry, session, observation, apf, inference]
     return mods if all(getattr(m, "_step", None) is not None for m in mods) else []
@@ -813,7 +814,7 @@ def section_profile(res: Results, cfg: Settings, latency_us: float | None) -> No
     # episodes of at most 1000 steps (seeds 0, 1, ...): the fusion sometimes loses the road in long runs
     n_ep = max(1, math.ceil(cfg.profile_steps / 1000))
     ep_steps = math.ceil(cfg.profile_steps / n_ep)
-    from cosim import geometry
+    from cosim.geometry import rays as geometry  # the range finders' module (its _rays)
 
     compiled = geometry._rays
     rays_np: list[float] = []

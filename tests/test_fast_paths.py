@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cosim import geometry
+from cosim.geometry import rays
 from cosim.sensors import FOCUS_ANGLES_DEG, TRACK_ANGLES_DEG
 from cosim.tracks import load_track
 
@@ -17,7 +17,7 @@ TOL_M = 1e-9
 
 
 def test_the_extension_is_built() -> None:
-    assert geometry._rays is not None, "cosim._rays not built: pip install -e . compiles it"
+    assert rays._rays is not None, "cosim._rays not built: pip install -e . compiles it"
 
 
 @pytest.mark.parametrize("name", ["oval", "roadcourse", "narrow"])
@@ -33,7 +33,7 @@ def test_compiled_rays_equal_numpy_rays(name: str, monkeypatch: pytest.MonkeyPat
              for angles, rng_m, hint in ((TRACK_ANGLES_DEG, 200.0, float(si)), (FOCUS_ANGLES_DEG, 200.0, None),
                                          (TRACK_ANGLES_DEG, 35.0, float(si)))]
     fast = [track.range_finders(x, y, yaw, a, r, s_hint=h) for x, y, yaw, a, r, h in cases]
-    monkeypatch.setattr(geometry, "_rays", None)
+    monkeypatch.setattr(rays, "_rays", None)
     slow = [track.range_finders(x, y, yaw, a, r, s_hint=h) for x, y, yaw, a, r, h in cases]
     for f, sl in zip(fast, slow, strict=True):
         assert f.shape == sl.shape and f.dtype == sl.dtype

@@ -15,12 +15,13 @@ import random
 import numpy as np
 import pytest
 
-from cosim import collisions, dynamics, geometry, sensors, session, world
+from cosim import collisions, dynamics, sensors, session, world
 from cosim.collisions import Box
+from cosim.geometry import frame
 from cosim.session import Neighbours
 from cosim.tracks import load_track
 
-MODULES = (dynamics, collisions, sensors, world, geometry, session)
+MODULES = (dynamics, collisions, sensors, world, frame, session)
 
 
 def without_extension(monkeypatch: pytest.MonkeyPatch) -> None:
