@@ -23,7 +23,7 @@ import pytest
 
 from cosim.batch import make_jobs, run_batch
 from cosim.results import load
-from cosim.scenario import load_scenario
+from cosim.scenario import check_bounds, load_scenario
 from cosim.suites import load_suite
 
 pytestmark = pytest.mark.scenarios
@@ -82,21 +82,12 @@ def test_fusion_is_safe_in_the_paper_scenes(results, scenario: str, seed: int) -
 
 @pytest.mark.parametrize("scenario", (*EXTENDED, *SAFETY))
 def test_extended_scenarios_keep_their_stated_bounds(results, scenario: str) -> None:
-    bounds = load_scenario(scenario).bounds
-    assert bounds, f"{scenario}: the scenario file states no [bounds.CONTROLLER] table"
-    problems = []
-    for ctrl, b in bounds.items():
+    scn = load_scenario(scenario)
+    assert scn.bounds, f"{scenario}: the scenario file states no [bounds.CONTROLLER] table"
+    for ctrl in scn.bounds:
         for seed in SEEDS:
-            r = _row(results, scenario, ctrl, seed)
-            checks = (
-                ("collisions", b.max_collisions, r["collisions"] > (b.max_collisions or 0)),
-                ("offroad_events", b.max_offroad_events, r["offroad_events"] > (b.max_offroad_events or 0)),
-                ("lat_dev_max_m", b.max_lat_dev_m, r["lat_dev_max_m"] > (b.max_lat_dev_m or 0.0)),
-                ("distance_m", b.min_distance_m, r["distance_m"] < (b.min_distance_m or 0.0)),
-            )
-            for metric, bound, broken in checks:
-                if bound is not None and broken:
-                    problems.append(f"{ctrl} seed {seed}: {metric} {r[metric]:.4g} breaks the bound {bound}")
+            _row(results, scenario, ctrl, seed)  # every bounded run is in the summary, once
+    problems = check_bounds(results.summary[results.summary["scenario"] == scenario], scn)
     assert not problems, f"{scenario}: " + "; ".join(problems)
 
 

@@ -6,12 +6,14 @@ description; unknown keys and wrong types are rejected with the file, the field 
 
 Modules: :mod:`~cosim.scenario.schema` (the fields), :mod:`~cosim.scenario.sumo_options` (the SUMO options
 a scenario may add), :mod:`~cosim.scenario.errors` (one-line errors), :mod:`~cosim.scenario.load` (files to
-:class:`Scenario`) and :mod:`~cosim.scenario.checks` (geometry that needs the track: an ego start beyond
-the loop, a lane that does not exist, a vehicle placed on top of the ego; :func:`check_against_track` once
-the track is loaded).
+:class:`Scenario`), :mod:`~cosim.scenario.checks` (geometry that needs the track: an ego start beyond the
+loop, a lane that does not exist, a vehicle placed on top of the ego; :func:`check_against_track` once the
+track is loaded) and :mod:`~cosim.scenario.bounds` (the runs of a batch against ``[bounds]``:
+:func:`check_bounds`).
 """
 
 from cosim.paths import SCENARIO_DIR
+from cosim.scenario.bounds import BOUND_METRICS, bound_violations, check_bounds
 from cosim.scenario.checks import (
     MIN_BACKGROUND_SPACING_M,
     background_lane_counts,
@@ -50,11 +52,11 @@ from cosim.scenario.schema import (
 from cosim.scenario.sumo_options import SUMO_ALLOWED_OPTIONS, check_sumo_options
 
 __all__ = [
-    "MAX_DURATION_S", "MAX_SPEED_MPS", "MAX_TOML_BYTES", "MIN_BACKGROUND_SPACING_M",
+    "BOUND_METRICS", "MAX_DURATION_S", "MAX_SPEED_MPS", "MAX_TOML_BYTES", "MIN_BACKGROUND_SPACING_M",
     "NAME_PATTERN", "SCENARIO_DIR", "SUMO_ALLOWED_OPTIONS",
     "Bounds", "EgoSpec", "EventSpec", "FiniteFloat", "NamedVehicle", "NonNegFloat", "PosFloat", "Scenario",
     "ScenarioError", "Speed", "SumoSpec", "Time", "TrafficSpec", "VehicleOverrides",
-    "background_lane_counts", "check_against_track", "check_sumo_options",
+    "background_lane_counts", "bound_violations", "check_against_track", "check_bounds", "check_sumo_options",
     "default_name", "ego_vclass", "load_scenario", "raw_scenario", "read_toml", "resolve_path",
     "resolve_scenario_path", "traffic_vclass", "validation_to_error",
 ]

@@ -1,0 +1,56 @@
+"""A scenario's ``[bounds.CONTROLLER]`` checked against the runs of a batch: which runs break which bound.
+
+The metrics are those of a run's summary row (:mod:`cosim.metrics`): ``collisions`` and
+``offroad_events`` (counts), ``lat_dev_max_m`` (largest |lateral deviation| [m]) and ``distance_m``
+(distance driven [m]). A bound that is not given checks nothing; a NaN value breaks no bound.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
+from cosim.scenario.schema import Bounds, Scenario
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+# (summary column, Bounds field, whether the bound is an upper one)
+BOUND_METRICS: tuple[tuple[str, str, bool], ...] = (
+    ("collisions", "max_collisions", True),
+    ("offroad_events", "max_offroad_events", True),
+    ("lat_dev_max_m", "max_lat_dev_m", True),
+    ("distance_m", "min_distance_m", False),
+)
+
+
+def bound_violations(bounds: Bounds, run: Mapping[str, Any]) -> list[str]:
+    """The bounds one run breaks, each as ``<metric> <value> breaks the bound <bound>``; empty: it keeps them.
+
+    ``run``: the run's summary row (a mapping or a pandas row with the columns of :data:`BOUND_METRICS`).
+    """
+    out = []
+    for metric, field, upper in BOUND_METRICS:
+        bound = getattr(bounds, field)
+        if bound is None:
+            continue
+        value = run[metric]
+        if (value > bound) if upper else (value < bound):
+            out.append(f"{metric} {value:.4g} breaks the bound {bound}")
+    return out
+
+
+def check_bounds(summary: pd.DataFrame, scenario: Scenario) -> list[str]:
+    """Every run of a scenario against the bounds its file states for the run's controller.
+
+    ``summary``: the batch summary's rows of this scenario (columns ``controller``, ``seed`` and the
+    metrics); runs of controllers the bounds do not name are not checked. One line per broken bound,
+    ``<controller> seed <seed>: <metric> <value> breaks the bound <bound>``, controllers in the order of
+    the file and seeds ascending; an empty list when every run keeps its bounds.
+    """
+    problems = []
+    for ctrl, b in scenario.bounds.items():
+        runs = summary[summary["controller"] == ctrl].sort_values("seed", kind="stable")
+        for _, run in runs.iterrows():
+            problems += [f"{ctrl} seed {run['seed']}: {v}" for v in bound_violations(b, run)]
+    return problems
