@@ -13,7 +13,7 @@ from typing import Any
 
 def rays_compiled() -> bool:
     """Whether the range finders use the compiled loop (``cosim/_rays.c`` built)."""
-    from cosim import geometry
+    from cosim.geometry import rays as geometry  # the range finders' module (its _rays)
 
     return geometry._rays is not None
 
@@ -21,7 +21,7 @@ def rays_compiled() -> bool:
 @contextlib.contextmanager
 def numpy_rays() -> Iterator[None]:
     """The range finders' numpy version for the block (the compiled loop restored after it)."""
-    from cosim import geometry
+    from cosim.geometry import rays as geometry  # the range finders' module (its _rays)
 
     g: Any = geometry
     compiled = g._rays
@@ -34,7 +34,8 @@ def numpy_rays() -> Iterator[None]:
 
 def step_users() -> list[Any]:
     """The modules that call the compiled step arithmetic (cosim/_step.c); empty when it is not built."""
-    from cosim import collisions, dynamics, geometry, kernels, observation, sensors, session, world
+    from cosim import collisions, dynamics, kernels, observation, sensors, session, world
+    from cosim.geometry import frame as geometry  # the projection walk's module (its _step, _new_projection)
 
     mods = [dynamics, collisions, sensors, world, geometry, session, observation, kernels]
     return mods if all(getattr(m, "_step", None) is not None for m in mods) else []
