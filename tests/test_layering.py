@@ -7,6 +7,7 @@ from __future__ import annotations
 import ast
 import json
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -172,3 +173,12 @@ def test_a_third_party_plugin_registers_a_controller_and_a_command(third_party: 
     res = subprocess.run([sys.executable, "-m", "cosim", "hello"], capture_output=True, text=True, timeout=300,
                          check=False, env=third_party, cwd=ROOT.parent)
     assert res.returncode == 0 and res.stdout.strip() == "hello from a plugin", res.stderr
+
+
+def test_the_architecture_page_lists_every_module() -> None:
+    """docs/architecture.md has one line per module (``- `path`: role``), and no line for a module that is gone."""
+    text = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
+    listed = set(re.findall(r"^- `((?:cosim|agents|analysis)/[\w/]+\.py)`: \S", text, re.M))
+    modules = {str(p.relative_to(ROOT)) for pkg in ("cosim", "agents", "analysis") for p in (ROOT / pkg).rglob("*.py")}
+    assert not modules - listed, f"modules missing from docs/architecture.md: {sorted(modules - listed)}"
+    assert not listed - modules, f"docs/architecture.md lists modules that do not exist: {sorted(listed - modules)}"
