@@ -27,6 +27,7 @@ import pandas as pd  # noqa: E402
 from cosim.io import write_atomic  # noqa: E402
 from cosim.metrics import NO_TTC, aggregated  # noqa: E402
 from cosim.results import Results, load, write_by_scenario  # noqa: E402
+from cosim.scenario import batch_bound_violations  # noqa: E402
 
 COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
@@ -287,6 +288,10 @@ def write_report(dir: Path | str) -> Path:
             if p:
                 lines += [f"![{ctrl} decomposition]({p.relative_to(d).as_posix()})", ""]
     lines += safety_section(res, d)
+    broken = batch_bound_violations(s)
+    if broken:
+        lines += ["## Broken scenario bounds", "", "Runs that break the `[bounds]` their scenario file states for "
+                  "their controller (`cosim.scenario.check_bounds`):", "", *[f"- {b}" for b in broken], ""]
     failed = s[s["status"].isin(["failed", "error"])]
     if len(failed):
         lines += ["## Failed runs", "",

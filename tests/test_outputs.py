@@ -174,3 +174,22 @@ def test_ray_jobs_carry_their_inputs(tmp_path: Path, ray_batch: Callable[..., pd
         a = pd.read_parquet(run_dir(tmp_path / "local", j) / "trace.parquet")
         b = pd.read_parquet(run_dir(tmp_path / "ray", j) / "trace.parquet")
         pd.testing.assert_frame_equal(a, b)
+
+
+def test_the_batch_states_which_runs_break_their_scenarios_bounds(tmp_path: Path) -> None:
+    """A scenario's [bounds] are the project's verdict, not only the regression suite's: the batch says which
+    runs break them and report.md lists them; runs of controllers the bounds do not name are not judged."""
+    scn = _scenario(tmp_path / "bounded.toml", 3.0,
+                    "[bounds.sumo]\nmin_distance_m = 1e6\nmax_collisions = 0\n[bounds.tracking]\nmax_collisions = 0\n")
+    out = tmp_path / "out"
+    res = _cli("batch", str(scn), "--controllers", "sumo,tracking,idm_stanley", "--seeds", "0-1", "--out", str(out),
+               "--no-progress", "--workers", "1")
+    assert res.returncode == 0, res.stderr  # a verdict, not a failure of the batch
+    lines = [ln.strip() for ln in res.stderr.splitlines() if "breaks the bound" in ln]
+    assert len(lines) == 2 and all(ln.startswith("bounded: sumo seed ") and "distance_m" in ln for ln in lines), lines
+    assert "bounds: 2 broken" in res.stderr
+    report = (out / "report.md").read_text()
+    assert "## Broken scenario bounds" in report and report.count("breaks the bound 1000000.0") == 2
+    ok = _cli("batch", str(_scenario(tmp_path / "kept.toml", 3.0, "[bounds.sumo]\nmax_collisions = 0\n")),
+              "--controllers", "sumo", "--seeds", "0", "--out", str(tmp_path / "out2"), *QUIET)
+    assert ok.returncode == 0 and "breaks the bound" not in ok.stderr, ok.stderr

@@ -251,11 +251,25 @@ def cmd_batch(args: argparse.Namespace) -> int:
     counts = summary["status"].value_counts().to_dict() if len(summary) else {}
     print(f"wrote {Path(out) / 'summary.parquet'}: {len(summary)} runs, " +
           ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+    _print_bounds(summary)
     writer = plugins.report_writer()
     if not args.no_report and writer is not None:
         print(f"wrote {writer(out)}")
     bad = int(summary["status"].isin(["failed", "error"]).sum()) if len(summary) else 0
     return 0 if bad == 0 else 1
+
+
+def _print_bounds(summary: pd.DataFrame, most: int = 10) -> None:
+    """The verdict of the scenarios' ``[bounds]`` on the batch's runs (stderr; the exit status is unchanged)."""
+    from cosim.scenario import batch_bound_violations
+
+    broken = batch_bound_violations(summary)
+    if broken:
+        print(f"bounds: {len(broken)} broken (the scenarios' [bounds]):", file=sys.stderr)
+        for line in broken[:most]:
+            print(f"  {line}", file=sys.stderr)
+        if len(broken) > most:
+            print(f"  ... and {len(broken) - most} more (report.md lists them all)", file=sys.stderr)
 
 
 def cmd_report(args: argparse.Namespace) -> int:

@@ -13,7 +13,7 @@ track is loaded) and :mod:`~cosim.scenario.bounds` (the runs of a batch against 
 """
 
 from cosim.paths import SCENARIO_DIR
-from cosim.scenario.bounds import BOUND_METRICS, bound_violations, check_bounds
+from cosim.scenario.bounds import BOUND_METRICS, batch_bound_violations, bound_violations, check_bounds
 from cosim.scenario.checks import (
     MIN_BACKGROUND_SPACING_M,
     background_lane_counts,
@@ -56,7 +56,7 @@ __all__ = [
     "NAME_PATTERN", "SCENARIO_DIR", "SUMO_ALLOWED_OPTIONS",
     "Bounds", "EgoSpec", "EventSpec", "FiniteFloat", "NamedVehicle", "NonNegFloat", "PosFloat", "Scenario",
     "ScenarioError", "Speed", "SumoSpec", "Time", "TrafficSpec", "VehicleOverrides",
-    "background_lane_counts", "bound_violations", "check_against_track", "check_bounds", "check_sumo_options",
+    "background_lane_counts", "batch_bound_violations", "bound_violations", "check_against_track", "check_bounds", "check_sumo_options",
     "default_name", "ego_vclass", "load_scenario", "raw_scenario", "read_toml", "resolve_path",
     "resolve_scenario_path", "traffic_vclass", "validation_to_error",
 ]

@@ -1,5 +1,8 @@
 """A scenario's ``[bounds.CONTROLLER]`` checked against the runs of a batch: which runs break which bound.
 
+``cosim batch`` states the verdict at its end and ``report.md`` lists the broken bounds
+(:func:`batch_bound_violations`); the scenario regression suite fails on them.
+
 The metrics are those of a run's summary row (:mod:`cosim.metrics`): ``collisions`` and
 ``offroad_events`` (counts), ``lat_dev_max_m`` (largest |lateral deviation| [m]) and ``distance_m``
 (distance driven [m]). A bound that is not given checks nothing; a NaN value breaks no bound.
@@ -54,3 +57,25 @@ def check_bounds(summary: pd.DataFrame, scenario: Scenario) -> list[str]:
         for _, run in runs.iterrows():
             problems += [f"{ctrl} seed {run['seed']}: {v}" for v in bound_violations(b, run)]
     return problems
+
+
+def batch_bound_violations(summary: pd.DataFrame) -> list[str]:
+    """Every run of a batch summary against its scenario's bounds: one line per broken bound,
+    ``<scenario>: <controller> seed <seed>: <metric> <value> breaks the bound <bound>``.
+
+    Scenarios are read from the summary's ``scenario_file`` column; a file that no longer loads (or a
+    summary without the column) is skipped: the verdict is about the runs, not about files edited since.
+    """
+    from cosim.scenario.load import load_scenario
+
+    if "scenario_file" not in summary or summary.empty:
+        return []
+    out: list[str] = []
+    for (name, file), rows in summary.groupby(["scenario", "scenario_file"], sort=False):
+        try:
+            scn = load_scenario(str(file))
+        except Exception:  # noqa: BLE001 - see the docstring
+            continue
+        if scn.bounds:
+            out += [f"{name}: {line}" for line in check_bounds(rows, scn)]
+    return out
