@@ -39,10 +39,10 @@ def bare_steps_per_s(scn: Scenario, steps: int, seed: int = 0) -> float:
     return steps / bare_sumo_seconds(scn, steps, seed)
 
 
-def cosim_steps_per_s(scn: Scenario, steps: int, controller: str, backend: str = "libsumo", seed: int = 0) -> float:
+def cosim_steps_per_s(scn: Scenario, steps: int, controller: str, sumo_api: str = "libsumo", seed: int = 0) -> float:
     """Steps per second of the full co-simulation loop with ``controller``."""
     ctrl = make_controller(controller, controller_context(scn))
-    world = World(scn, seed=seed, requirements=ctrl.requirements, backend=backend)
+    world = World(scn, seed=seed, requirements=ctrl.requirements, sumo_api=sumo_api)
     try:
         snap = world.reset()
         ctrl.reset(seed)
@@ -64,7 +64,7 @@ def run(vehicles: list[int], steps: int, repeats: int, controller: str, traci_st
             bare.append(bare_steps_per_s(scn, steps))
             cosim.append(cosim_steps_per_s(scn, steps, controller))
             if traci_steps:
-                traci.append(cosim_steps_per_s(scn, traci_steps, controller, backend="traci"))
+                traci.append(cosim_steps_per_s(scn, traci_steps, controller, sumo_api="traci"))
         b, c = statistics.median(bare), statistics.median(cosim)
         t = statistics.median(traci) if traci else float("nan")
         rows.append({

@@ -169,11 +169,14 @@ def _summary_mtimes(out: Path) -> dict[str, tuple[int, int]]:
     return res
 
 
+N_KILLED = 12  # runs of the killed batch: enough that it cannot finish before the test sees two and kills it
+
+
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
 def test_killed_batch_resumes_without_rerunning_or_losing_runs(tmp_path: Path, sig: signal.Signals) -> None:
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "cosim.cli", "batch", SCN, "--controllers", "tracking", "--seeds", "0-5",
-           "--duration", "20", "--workers", "2", "--out", str(out), "--no-report", "--no-progress"]
+    cmd = [sys.executable, "-m", "cosim.cli", "batch", SCN, "--controllers", "tracking", "--seeds", f"0-{N_KILLED - 1}",
+           "--duration", "60", "--workers", "2", "--out", str(out), "--no-report", "--no-progress"]
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 90
     try:
@@ -188,18 +191,18 @@ def test_killed_batch_resumes_without_rerunning_or_losing_runs(tmp_path: Path, s
         proc.communicate(timeout=30)
     time.sleep(0.5)
     before = _summary_mtimes(out)
-    assert 2 <= len(before) < 6, before
+    assert 2 <= len(before) < N_KILLED, before
     done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     after = _summary_mtimes(out)
-    assert len(after) == 6
+    assert len(after) == N_KILLED
     for name, mt in before.items():
         assert after[name] == mt, f"{name} was rerun"
     summary = pd.read_parquet(out / "summary.parquet")
-    assert len(summary) == 6 and sorted(summary["seed"]) == [0, 1, 2, 3, 4, 5]
+    assert len(summary) == N_KILLED and sorted(summary["seed"]) == list(range(N_KILLED))
     assert (summary["status"] == "ok").all()
     rerun = set(pd.read_csv(out / "timings.csv")["run_id"])
-    assert rerun == {Job(SCN, "tracking", s).run_id for s in range(6)} - set(before)
+    assert rerun == {Job(SCN, "tracking", s).run_id for s in range(N_KILLED)} - set(before)
 
 
 def test_ray_backend_gives_the_local_summary(batch: tuple[Path, pd.DataFrame, list[Job]], tmp_path: Path,

@@ -37,8 +37,8 @@ def test_identical_traces_across_separate_processes(tmp_path: Path) -> None:
     pd.testing.assert_frame_equal(a, c.trace)
 
 
-def test_traci_backend_gives_the_libsumo_trace() -> None:
-    """The --gui path drives SUMO through TraCI; without a screen, the same backend runs plain sumo."""
+def test_the_traci_api_gives_the_libsumo_trace() -> None:
+    """The --gui path drives SUMO through TraCI; without a screen, the same API runs plain sumo."""
     a = run_episode("oval_traffic30", "apf_tracking", seed=2, duration_s=15.0)
-    b = run_episode("oval_traffic30", "apf_tracking", seed=2, duration_s=15.0, backend="traci")
+    b = run_episode("oval_traffic30", "apf_tracking", seed=2, duration_s=15.0, sumo_api="traci")
     pd.testing.assert_frame_equal(a.trace, b.trace)

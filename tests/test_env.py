@@ -268,10 +268,10 @@ def test_two_envs_in_one_process_do_not_share_a_simulation(tmp_path) -> None:
             obs, *_ = vec.step(np.tile(np.array([0.0, 0.4], dtype=np.float32), (2, 1)))
             rows.append(obs)
         together = np.stack(rows)  # (steps, env, obs)
-        backends = [e.unwrapped.world.session.backend for e in vec.envs]
+        apis = [e.unwrapped.world.session.sumo_api for e in vec.envs]
     finally:
         vec.close()
-    assert backends == ["libsumo", "traci"]
+    assert apis == ["libsumo", "traci"]
     np.testing.assert_array_equal(together[:, 0], alone[0])
     np.testing.assert_array_equal(together[:, 1], alone[1])
     assert not np.array_equal(alone[0], alone[1])
@@ -290,7 +290,7 @@ def test_closing_one_env_leaves_the_other_running() -> None:
         assert info["time"] == pytest.approx(0.1)
         c = LoopTrackEnv("oval_traffic30")  # libsumo is free again: the next env takes it
         c.reset(seed=0)
-        assert c.world is not None and c.world.session.backend == "libsumo"
+        assert c.world is not None and c.world.session.sumo_api == "libsumo"
         c.close()
     finally:
         a.close()

@@ -37,7 +37,7 @@ def sample_cosim(cfg: Settings) -> dict[int, dict[str, list[float]]]:
                 with without_compiled_step(users):
                     r["python_step"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER))
             with contextlib.redirect_stdout(io.StringIO()):  # TraCI's "Retrying in 1 seconds" while connecting
-                r["traci"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER, backend="traci"))
+                r["traci"].append(cosim_steps_per_s(scns[n], steps, CONTROLLER, sumo_api="traci"))
     return runs
 
 
