@@ -188,10 +188,11 @@ def test_killed_batch_resumes_without_rerunning_or_losing_runs(tmp_path: Path, s
             pytest.fail("no runs finished in time")
     finally:
         os.killpg(proc.pid, sig)
-        proc.communicate(timeout=30)
+        _, err = proc.communicate(timeout=30)
     time.sleep(0.5)
     before = _summary_mtimes(out)
-    assert 2 <= len(before) < N_KILLED, before
+    assert 2 <= len(before) < N_KILLED, (f"exit {proc.returncode}, SIGINT in this process: "
+                                         f"{signal.getsignal(signal.SIGINT)}, stderr: {err.decode()[-2000:]}")
     done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     after = _summary_mtimes(out)
