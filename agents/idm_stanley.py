@@ -7,6 +7,8 @@ It drives our single-track dynamics (not SUMO's driver), from the same sensors a
   path (``TorcsSensors.nearby`` with ``nearby_velocity``, in the track frame), bounded by the profile's
   braking; the acceleration becomes a command through the inverse vehicle model
   (:func:`agents.safety.accel_command`).
+* **Traffic lights**: the stop line of a red light (or of an amber one it can stop for comfortably) is a
+  stationary IDM leader (:mod:`agents.signal_stop`).
 * **Steering**: Stanley (Hoffmann, Tomlin, Montemerlo, Thrun 2007)::
 
       delta = psi_e + atan(k * e_f / (k_soft + v)) + atan(L * kappa)          [rad road-wheel angle]
@@ -35,12 +37,14 @@ from agents.safety import (
     obstacles,
     sensors_usable,
 )
+from agents.signal_stop import signal_gap
 from agents.speed_profile import SpeedProfile, SpeedProfileParams
-from cosim.control import NOTHING_EXTRA, Command, Controller
+from cosim.control import Command, Controller, Requirements
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
 from cosim.registry import ControllerContext, register
 from cosim.sensors import TorcsSensors
+from cosim.signals import SIGNAL_AHEAD
 
 
 @dataclass(frozen=True)
@@ -80,7 +84,7 @@ class IDMStanleyController:
     """IDM + Stanley (see the module docstring). Components: ``a_idm_mps2``, ``a_curve_mps2``,
     ``v_allowed_mps``, ``lead_gap_m``, ``lane_offset_m``, ``stanley_rad`` and the commands."""
 
-    requirements = NOTHING_EXTRA  # angle, trackPos, speeds, nearby vehicles: no rays
+    requirements = Requirements(sensors=(SIGNAL_AHEAD,))  # angle, trackPos, speeds, nearby vehicles, the next signal
 
     def __init__(self, track: Track, vehicle: VehicleParams, params: IDMStanleyParams = IDMStanleyParams(),
                  cruise_mps: float = math.inf, step_s: float = 0.1) -> None:
@@ -125,8 +129,10 @@ class IDMStanleyController:
             if ob.ds > 0.0 and in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s):
                 a = min(a, self._idm(v, v0, max(ob.gap, 0.0), v - ob.v_s))
                 gap_min = min(gap_min, ob.gap)
+        stop_gap = signal_gap(sensors, v, p.s0_m)  # a red (or a comfortably stoppable amber) light ahead
+        a_signal = self._idm(v, v0, stop_gap, v) if stop_gap is not None else math.inf
         a_curve = point.a_limit
-        a_cmd = min(a, a_curve)
+        a_cmd = min(a, a_curve, a_signal)
         accel = accel_command(a_cmd, v, veh, int(sensors.gear))
         s_front = ego.s + veh.lf * math.cos(ego.psi)
         e_front = ego.e + veh.lf * math.sin(ego.psi)
@@ -135,7 +141,7 @@ class IDMStanleyController:
         steer = max(-1.0, min(1.0, delta / veh.max_steer))
         return Command(steer, accel, {
             "a_idm_mps2": a, "a_curve_mps2": a_curve, "v_allowed_mps": v0, "lead_gap_m": min(gap_min, 1e3),
-            "lane_offset_m": lane_e, "stanley_rad": delta,
+            "lane_offset_m": lane_e, "stanley_rad": delta, "a_signal_mps2": min(a_signal, 1e3),
             "invalid_input": 0.0 if math.isfinite(delta + accel) else 1.0,
         })
 

@@ -4,8 +4,10 @@
   ahead, then a safety layer: the fused acceleration is bounded by a longitudinal envelope (IDM toward the
   curve speed profile, an RSS barrier on the gap to every vehicle in the ego's path), and the fused steering
   by the lane check (stay on the road, do not steer into a vehicle beside). Every term and every
-  intervention is in the command's components (see :class:`SafeFusionController`).
-* ``fusion_profile``: the paper's fusion whose acceleration is bounded by the curve speed profile only.
+  intervention is in the command's components (see :class:`SafeFusionController`). The envelope also
+  stops for red lights, and for amber ones it can stop for comfortably (:mod:`agents.signal_stop`).
+* ``fusion_profile``: the paper's fusion whose acceleration is bounded by the curve speed profile and the
+  next traffic light only.
 * ``tracking_profile``: the paper's path tracking with the speed profile as its target and bound.
 * presets: ``agents/presets/*.toml`` (and the files or folders in ``$COSIM_PRESETS``, separated by the path
   separator) each register a controller named after the file, e.g. ``fusion_safe_tuned``.
@@ -47,6 +49,7 @@ from agents.safety import (
     steer_for_offset,
     time_to_collision,
 )
+from agents.signal_stop import signal_gap
 from agents.speed_profile import ProfilePoint, SpeedProfile, SpeedProfileParams
 from agents.tracking import PAPER_TRACKING, PathTrackingController
 from cosim.checks import check_numbers
@@ -55,6 +58,7 @@ from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
 from cosim.registry import ControllerContext, PresetError, register
 from cosim.sensors import TorcsSensors
+from cosim.signals import SIGNAL_AHEAD
 
 # fusion_safe's curve profile: 0.75 mu g laterally (the friction circle's 25 % reserve on it leaves 0.35 mu g of
 # braking at the profile's speed) and 4.5 m/s^2 planned braking; the speed-profile variants keep the defaults
@@ -229,6 +233,7 @@ class ProfileTracking(PathTrackingController):
     def __init__(self, profile: SpeedProfile, vehicle: VehicleParams, bound: bool = True) -> None:
         super().__init__(replace(PAPER_TRACKING, steer_slowdown_kmh=0.0))
         self.profile, self.vehicle, self.bound = profile, vehicle, bound
+        self.requirements = self.requirements.with_sensors(SIGNAL_AHEAD)
 
     def act(self, sensors: TorcsSensors, point: ProfilePoint | None = None) -> Command:
         """``point``: the profile at the ego when the caller computed it already (else computed here)."""
@@ -240,9 +245,11 @@ class ProfileTracking(PathTrackingController):
         self.params = replace(self.params, target_speed_kmh=point.v_allowed * MPS_TO_KMH)
         cmd = super().act(sensors)
         v = float(sensors.speed_x) / MPS_TO_KMH
-        cap = accel_command(point.a_limit, v, self.vehicle, int(sensors.gear))
+        a_signal = signal_accel(sensors, v, point.v_allowed)
+        cap = accel_command(min(point.a_limit, a_signal), v, self.vehicle, int(sensors.gear))
         comps = dict(cmd.components)
-        comps.update(v_allowed_mps=point.v_allowed, a_curve_mps2=point.a_limit, accel_cap=cap)
+        comps.update(v_allowed_mps=point.v_allowed, a_curve_mps2=point.a_limit, accel_cap=cap,
+                     a_signal_mps2=min(a_signal, 1e3))
         accel = min(cmd.accel, cap) if self.bound else cmd.accel
         return Command(cmd.steer, accel, comps)
 
@@ -255,6 +262,17 @@ def cruise_speed(ctx: ControllerContext, cruise_factor: float) -> float:
     if ctx.scenario_target_speed_mps is not None:
         return ctx.scenario_target_speed_mps
     return cruise_factor * ctx.track.max_speed_limit
+
+
+def signal_accel(sensors: TorcsSensors, v: float, v0: float, params: SafetyParams | None = None) -> float:
+    """The acceleration bound [m/s^2] of the next traffic light (:mod:`agents.signal_stop`): IDM (``params``'
+    gains, default ``fusion_safe``'s) behind its stop line as a stationary leader; inf when it lets the ego go."""
+    p = params or DEFAULT_SAFETY
+    gap = signal_gap(sensors, v, p.idm_s0_m)
+    if gap is None:
+        return math.inf
+    return idm_acceleration(max(v, 0.0), v0, gap, max(v, 0.0), a_max=p.idm_a_max, b=p.idm_b, s0=p.idm_s0_m,
+                            T=p.idm_T_s)
 
 
 def _profile_for(ctx: ControllerContext, params: SpeedProfileParams, cruise_factor: float) -> tuple[SpeedProfile, VehicleParams]:
@@ -320,7 +338,7 @@ class SafeFusionController:
     def __init__(self, name: str, policy: DDPGController, track: Track, vehicle: VehicleParams,
                  params: SafetyParams = DEFAULT_SAFETY, step_s: float = 0.1, cruise_mps: float | None = None) -> None:
         self.name, self.policy, self.track, self.vehicle, self.params = name, policy, track, vehicle, params
-        self.requirements = policy.requirements
+        self.requirements = policy.requirements.with_sensors(SIGNAL_AHEAD)
         cruise = params.cruise_factor * track.max_speed_limit if cruise_mps is None else cruise_mps
         self.profile = SpeedProfile(track, vehicle.mu, cruise, params.profile)
         self.tracking = ProfileTracking(self.profile, vehicle, bound=False)
@@ -459,7 +477,8 @@ class SafeFusionController:
                    FusionWeights(alpha, beta, lam))
         # (5) the safety layer
         a_def = self._defensive(ego, obs)
-        a_cap = min(a_idm, lead.a_cbf, a_curve, a_def)
+        a_signal = signal_accel(sensors, v, v_allowed, p)
+        a_cap = min(a_idm, lead.a_cbf, a_curve, a_def, a_signal)
         accel_cap = accel_command(a_cap, v, self.vehicle, int(sensors.gear))
         accel_floor = speed_keeping_floor(cmd.accel, accel_cap, danger, p.keep_speed)
         accel = min(max(cmd.accel, accel_floor), accel_cap)
@@ -475,7 +494,7 @@ class SafeFusionController:
         comps.update(
             danger=danger, lead_gap_m=min(lead.gap, 1e3), lead_closing_mps=lead.closing,
             lead_ttc_s=min(ttc, 1e3), rss_d_min_m=lead.d_rss, a_idm_mps2=a_idm, a_cbf_mps2=min(lead.a_cbf, 1e3),
-            a_curve_mps2=a_curve, a_defensive_mps2=min(a_def, 1e3), a_cap_mps2=min(a_cap, 1e3), accel_cap=accel_cap, accel_fused=cmd.accel,
+            a_curve_mps2=a_curve, a_defensive_mps2=min(a_def, 1e3), a_signal_mps2=min(a_signal, 1e3), a_cap_mps2=min(a_cap, 1e3), accel_cap=accel_cap, accel_fused=cmd.accel,
             accel_override=cmd.accel - accel, steer_lo=lo, steer_hi=hi, steer_fused=cmd.steer,
             steer_override=steer - cmd.steer, accel_floor=accel_floor, brake_floor=brake_floor,
             safety_long=1.0 if accel != cmd.accel else 0.0,
@@ -493,7 +512,7 @@ class ProfileFusionController:
 
     def __init__(self, name: str, policy: DDPGController, profile: SpeedProfile, vehicle: VehicleParams) -> None:
         self.name, self.policy, self.profile, self.vehicle = name, policy, profile, vehicle
-        self.requirements = policy.requirements
+        self.requirements = policy.requirements.with_sensors(SIGNAL_AHEAD)
         self.tracking = ProfileTracking(profile, vehicle, bound=False)
 
     def reset(self, seed: int | None = None) -> None:

@@ -114,6 +114,10 @@ for _m in (
     # (the summary column of that name; a batch drops it when no run had a cut-in, then it is NaN)
     Metric("cut_in_margin_min_m", "smallest cut-in gap minus the stopping distance dv t_react + dv^2/(2 mu g) [m]",
            report="safety"),
+    # cosim.signals: the ego's front passing a stop line while its signal is red
+    Metric("red_light_violations", "red-light violations per run (the ego's front passes a stop line at red)",
+           lambda t: int(t["red_light_violation"].sum()) if "red_light_violation" in t else 0,
+           report="safety", empty=0),
     Metric("lat_dev_mean_m", "mean |lateral deviation| e [m]", lambda t: float(_abs_e(t).mean()), report="tracking"),
     Metric("lat_dev_rms_m", "RMS lateral deviation [m]",
            lambda t: float(math.sqrt(float((_abs_e(t) * _abs_e(t)).mean()))), report="tracking"),

@@ -56,6 +56,7 @@ def _row(snap: Snapshot, components: dict[str, float]) -> dict[str, object]:
         "n_neighbours": len(snap.neighbours), "contact": ",".join(c.partners),
         "collision": snap.new_collision, "offroad": snap.offroad, "invalid_input": snap.invalid_input,
         "events": ";".join(snap.fired_events),
+        "red_light_violation": snap.red_light_violation,
         "reward": rules.paper_reward(snap.sensors.speed_x, snap.sensors.angle),
     }
     row.update(components)

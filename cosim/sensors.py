@@ -92,6 +92,8 @@ class Frame:
     track: Track
     neighbours: Neighbours
     contact: Contact
+    signal: np.ndarray | None = None
+    """The next traffic light on the ego's path (:mod:`cosim.signals`); None on a loop without signals."""
 
 
 @runtime_checkable

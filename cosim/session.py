@@ -391,6 +391,14 @@ class SumoSession:
         except Exception as exc:
             raise self._fail(f"moving the ego to ({x:.1f}, {y:.1f}) failed", exc) from None
 
+    def traffic_light(self, tls_id: str) -> tuple[str, float]:
+        """SUMO's red-yellow-green state string of traffic light ``tls_id`` and the seconds to its next switch."""
+        try:
+            tl = self.ts.trafficlight
+            return tl.getRedYellowGreenState(tls_id), tl.getNextSwitch(tls_id) - self.ts.simulation.getTime()
+        except Exception as exc:
+            raise self._fail(f"reading traffic light {tls_id!r} failed", exc) from None
+
     def step(self) -> None:
         """Advance SUMO by one step."""
         try:

@@ -19,6 +19,7 @@ import sumolib
 from cosim import paths
 from cosim.geometry import Piece, Track, mean_axis
 from cosim.io import atomic_path, write_atomic
+from cosim.loops import NoCircuitError, find_circuit
 from cosim.paths import TRACKS_DIR
 from cosim.trackgen import GeneratedTrack
 
@@ -26,7 +27,6 @@ NETCONVERT_OPTIONS: tuple[str, ...] = (
     "--offset.disable-normalization", "true",  # keep the source coordinates [m]
     "--no-turnarounds", "true",
 )
-_MAX_CYCLE_EXPANSIONS = 200_000
 
 
 class TrackError(ValueError):
@@ -108,33 +108,13 @@ def _successors(edge: sumolib.net.edge.Edge) -> list[str]:
 
 
 def find_loop(net: sumolib.net.Net, net_file: Path | str = "") -> list[str]:
-    """Longest simple directed cycle of normal edges (by length), starting at its first edge in file order.
-
-    Simple in junctions too: the loop passes each node once, so it never detours down a dead-end side road
-    and back (netconvert's default turnarounds make such edge-simple cycles)."""
-    edges = _normal_edges(net)
-    order = {e.getID(): k for k, e in enumerate(edges)}
-    succ = {e.getID(): _successors(e) for e in edges}
-    length = {e.getID(): e.getLength() for e in edges}
-    to_node = {e.getID(): e.getToNode().getID() for e in edges}
-    best: tuple[float, list[str]] = (0.0, [])
-    expansions = 0
-    for start in order:  # cycles whose smallest-order edge is `start`
-        stack = [(start, [start], frozenset({to_node[start]}), length[start])]
-        while stack:
-            cur, path, nodes, total = stack.pop()
-            expansions += 1
-            if expansions > _MAX_CYCLE_EXPANSIONS:
-                raise TrackError(f"net {Path(net_file).name}: too many cycles to search; give the loop's edges")
-            for nxt in succ[cur]:
-                if nxt == start:
-                    if total > best[0]:
-                        best = (total, path)
-                elif order[nxt] > order[start] and to_node[nxt] not in nodes:
-                    stack.append((nxt, [*path, nxt], nodes | {to_node[nxt]}, total + length[nxt]))
-    if not best[1]:
-        raise TrackError(f"net {Path(net_file).name}: no closed loop of edges found")
-    return best[1]
+    """The automatic loop of a net: the longest circuit without U-turns or turns tighter than the default
+    ego can drive, passing each junction once (:func:`cosim.loops.find_circuit`, which documents the rules
+    and the tie-break), starting at its first edge in file order."""
+    try:
+        return find_circuit(net)
+    except NoCircuitError as exc:
+        raise TrackError(f"net {Path(net_file).name}: {exc}") from None
 
 
 def _check_loop(net: sumolib.net.Net, net_file: Path, edges: list[str]) -> None:

@@ -44,6 +44,7 @@ from cosim.sensors import (
     TorcsSensors,
 )
 from cosim.session import EGO_ID, Neighbours, SumoSession
+from cosim.signals import SignalMonitor, signal_plan
 from cosim.tracks import load_track
 
 try:  # the compiled nearby rows (cosim/_step.c, built by pip install); the Python loop otherwise
@@ -72,6 +73,8 @@ class Snapshot:
     accel: float
     invalid_input: bool
     fired_events: tuple[str, ...] = field(default_factory=tuple)
+    red_light_violation: bool = False
+    """The ego's front passed a stop line during this step while its signal was red (:mod:`cosim.signals`)."""
 
     @property
     def offroad(self) -> bool:
@@ -180,6 +183,8 @@ class World:
         self._others: tuple[Sensor, ...] = tuple(x for x in wanted if not isinstance(x, RaySensor | FieldSensor))
         self._no_track = np.full(len(RANGE_FINDERS.angles_deg), np.nan)
         self.monitor = EventMonitor()
+        self.signal_plan = signal_plan(self.track)  # the loop's stop lines (TrackError when unreadable)
+        self.signals = SignalMonitor(self.signal_plan, self.track, self.params.length)
         self.state: dynamics.VehicleState | None = None
         self.snapshot: Snapshot | None = None
 
@@ -211,6 +216,7 @@ class World:
     def _begin_episode(self, start_s: float) -> Snapshot:
         scn = self.scenario
         self.monitor = EventMonitor()
+        self.signals = SignalMonitor(self.signal_plan, self.track, self.params.length)
         self._pending = list(enumerate(scn.events))
         x, y, heading = self.track.pose_at(start_s, scn.ego.lateral_offset_m)
         if self.ego_by_sumo:
@@ -265,7 +271,8 @@ class World:
         contact = self._contacts(st, nb)
         clock.lap("contacts")
         t = self.session.time - self._t0
-        frame = _new_frame(t, st, proj, self.track, nb, contact)
+        signal, ran_red = self.signals.observe(proj.s, proj.e, self.session.traffic_light)
+        frame = _new_frame(t, st, proj, self.track, nb, contact, signal if self.signal_plan.stops else None)
         rays = {r.name: r.measure(frame) for r in self._rays}
         clock.lap("rays")
         opponents = OPPONENTS.measure(frame)
@@ -278,7 +285,7 @@ class World:
         snap = _new_snapshot(
             time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,
             new_offroad=new_off, progress_m=self._progress, laps=self._progress / self.track.length, steer=steer,
-            accel=accel, invalid_input=invalid, fired_events=fired,
+            accel=accel, invalid_input=invalid, fired_events=fired, red_light_violation=ran_red,
         )
         clock.lap("snapshot")
         return snap

@@ -232,6 +232,8 @@ NOT_IN_GOLDENS: dict[str, str] = {
     "safety_long_share": "fusion_safe's intervention counter (NaN for the other controllers)",
     "safety_lat_share": "as safety_long_share",
     "safety_override_max": "as safety_long_share",
+    "red_light_violations": "0 on every golden scenario (their loops have no traffic lights); counted and tested "
+                            "on signalised nets in test_signals.py",
 }
 
 
