@@ -12,10 +12,16 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pandas as pd
 
 from cosim import cliargs
+
+if TYPE_CHECKING:
+    from cosim.geometry import Track
+    from cosim.scenario import Scenario
+    from cosim.signals import StopLine
 
 EXIT_BAD_INPUT = 2
 
@@ -73,6 +79,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
     for name in args.scenarios:
         scn, track, n_varied = check_file(name)  # the nominal scenario and every range's extremes
+        stops = _check_signals(scn, track, name)
         varied = f", {n_varied} varied fields checked over their ranges" if n_varied else ""
         lanes = sorted({piece.lanes for piece in track.pieces if not piece.internal})
         lane_text = f"{track.lanes} lanes" if len(lanes) == 1 else f"{lanes[0]}-{lanes[-1]} lanes"
@@ -83,7 +90,22 @@ def cmd_check(args: argparse.Namespace) -> int:
             if banned:
                 print(f"  note: {who} vehicle class {vc!r}: lanes {', '.join(banned)} forbid it "
                       "(SUMO cars keep off them)")
+        if stops:
+            print(f"  signals: {len(stops)} signalised stop lines on the loop "
+                  f"(traffic lights {', '.join(sorted({st.tls for st in stops}))})")
     return 0
+
+
+def _check_signals(scn: Scenario, track: Track, name: str) -> tuple[StopLine, ...]:
+    """The loop's stop lines (cosim.signals); a net whose signals cannot be read is the scenario's ``track``."""
+    from cosim.scenario import ScenarioError
+    from cosim.signals import signal_plan
+    from cosim.tracks import TrackError
+
+    try:
+        return signal_plan(track).stops
+    except TrackError as exc:
+        raise ScenarioError(scn.source or name, "track", str(exc)) from None
 
 
 def cmd_freeze(args: argparse.Namespace) -> int:

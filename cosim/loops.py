@@ -7,10 +7,14 @@ connections, that
   node, netconvert's turnaround), so a grid of two-way streets is driven around its blocks, not out and
   back along one street;
 * makes no turn tighter than the ego can drive: the junction passage from one edge to the next (SUMO's
-  internal lanes) has a mean radius ``R = L_via / |dpsi|`` of at least ``min_radius_m`` (``L_via`` [m] the
-  length of the via lanes, ``dpsi`` [rad] the change of heading from the end of the edge to the start of the
-  next); the default is the kinematic turning radius of the default ego, ``wheelbase / tan(max_steer)``
-  (6.8 m for :class:`cosim.dynamics.VehicleParams`); a connection without internal lanes is not checked;
+  internal lanes) has a mean radius ``R = L_via / |dpsi|`` (``L_via`` [m] the mean length of the via lanes,
+  ``dpsi`` [rad] the change of heading from the end of the edge to the start of the next) of at least
+  ``min_radius_m``, or one so close to it that the ego's tightest arc through the turn stays within
+  ``MAX_CUT_M`` of the passage's own arc at the apex: ``(min_radius_m - R) (1 / cos(dpsi / 2) - 1) <=
+  MAX_CUT_M`` (two arcs tangent to the same two lines are that far apart on the bisector), so the small kinks
+  where a curved road's edges meet pass and a real turn must have the radius. The default ``min_radius_m``
+  is the kinematic turning radius of the default ego, ``wheelbase / tan(max_steer)`` (6.8 m for
+  :class:`cosim.dynamics.VehicleParams`); a connection without internal lanes is not checked;
 * passes each junction (node) once.
 
 Of all such circuits the **longest** (total edge length [m]) is taken; among equally long ones the one with
@@ -29,6 +33,7 @@ import sumolib
 from cosim.dynamics import VehicleParams
 
 MAX_EXPANSIONS = 200_000
+MAX_CUT_M = 0.5  # how far the ego's tightest arc may pass inside a passage's own arc at its apex [m]
 TURN_DEG = 30.0  # a junction passage turning more than this counts as a turn (the tie-break) [deg]
 _DEFAULT = VehicleParams()
 DEFAULT_MIN_RADIUS_M = _DEFAULT.wheelbase / math.tan(_DEFAULT.max_steer)
@@ -85,6 +90,14 @@ def is_reverse(a: sumolib.net.edge.Edge, b: sumolib.net.edge.Edge) -> bool:
     return b.getFromNode() is a.getToNode() and b.getToNode() is a.getFromNode()
 
 
+def drivable(p: Passage, min_radius_m: float) -> bool:
+    """Whether an ego of turning radius ``min_radius_m`` [m] can follow passage ``p`` (module docstring)."""
+    if p.radius_m >= min_radius_m:
+        return True
+    half = 0.5 * abs(p.turn_rad)
+    return half < 0.5 * math.pi - 1e-6 and (min_radius_m - p.radius_m) * (1.0 / math.cos(half) - 1.0) <= MAX_CUT_M
+
+
 def passages(net: sumolib.net.Net, min_radius_m: float) -> dict[str, list[Passage]]:
     """For each normal edge, the passages a circuit may take: no U-turn, radius at least ``min_radius_m``."""
     out: dict[str, list[Passage]] = {}
@@ -96,7 +109,7 @@ def passages(net: sumolib.net.Net, min_radius_m: float) -> dict[str, list[Passag
             if nxt.getFunction() == "internal" or is_reverse(e, nxt):
                 continue
             p = passage(net, e, nxt)
-            if p.radius_m >= min_radius_m:
+            if drivable(p, min_radius_m):
                 ok.append(p)
         out[e.getID()] = ok
     return out

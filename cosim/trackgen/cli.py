@@ -55,6 +55,27 @@ def cmd_tracks_generate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_tracks_show(args: argparse.Namespace) -> int:
+    """``cosim tracks show NET``: the loop the co-simulation drives on a net (found as without ``loop_edges``,
+    or the given ``--edges``), printed and drawn into ``--out`` (default ``<net name>.loop.png``)."""
+    from cosim.runner import check_writable
+    from cosim.signals import signal_plan
+    from cosim.tracks import load_track
+
+    track = load_track(args.net, args.edges.split(",") if args.edges else None)
+    stops = signal_plan(track).stops
+    out = Path(args.out) if args.out is not None else Path(f"{track.name}.loop.png")
+    check_writable(out.parent if str(out.parent) else Path("."))
+    from cosim.trackgen.png import loop_picture
+
+    loop_picture(track, out, tuple(st.s_m for st in stops))
+    print(f"{track.name}: loop of {len(track.edges)} edges, {track.length:.1f} m, "
+          f"{len(stops)} signalised stop lines")
+    print(f"loop_edges = [{', '.join(repr(e).replace(chr(39), chr(34)) for e in track.edges)}]")
+    print(f"wrote {out}")
+    return 0
+
+
 def add_tracks_command(sub: argparse._SubParsersAction) -> None:
     """Register ``cosim tracks generate`` on the CLI's subparsers."""
     p = sub.add_parser("tracks", help="procedural tracks")
@@ -70,3 +91,8 @@ def add_tracks_command(sub: argparse._SubParsersAction) -> None:
                    help="draw the parameters from the training family (cosim.trackgen.FAMILY_DEFAULT) by --seed")
     g.add_argument("--out", type=Path, required=True, help="output folder")
     g.set_defaults(func=cmd_tracks_generate)
+    sh = tsub.add_parser("show", help="draw the loop the co-simulation drives on a SUMO net")
+    sh.add_argument("net", help="a .net.xml file or a bundled track name")
+    sh.add_argument("--edges", default=None, help="the loop's edges, comma-separated (default: the automatic loop)")
+    sh.add_argument("--out", type=Path, default=None, help="output PNG (default: <net name>.loop.png)")
+    sh.set_defaults(func=cmd_tracks_show)

@@ -32,3 +32,39 @@ def track_picture(track: Track, path: Path, title: str = "") -> Path:
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def loop_picture(track: Track, path: Path, stop_s: tuple[float, ...] = ()) -> Path:
+    """A PNG of the loop found on a net: every normal lane of the net in grey, the loop's road
+    (:func:`cosim.render.draw_track`), its start and direction, its junction passages' stop lines (``stop_s``,
+    arc positions [m] of the signalised ones) as red bars, and a title with its length and tightest radius."""
+    import matplotlib.pyplot as plt
+    import sumolib
+
+    from cosim.render import draw_track
+
+    net = sumolib.net.readNet(str(track.net_file))
+    fig, ax = plt.subplots(figsize=(7.0, 7.0), dpi=110)
+    for edge in net.getEdges():
+        for lane in edge.getLanes():
+            xy = np.asarray(lane.getShape())
+            ax.plot(xy[:, 0], xy[:, 1], color="0.8", lw=1.0, zorder=0)
+    draw_track(ax, track, color="black")
+    x0, y0, h0 = track.pose_at(0.0)
+    ax.annotate("", xy=(x0 + 25 * math.cos(h0), y0 + 25 * math.sin(h0)), xytext=(x0, y0),
+                arrowprops={"arrowstyle": "->", "color": "tab:blue", "lw": 1.5})
+    for s in stop_s:
+        x, y, h = track.pose_at(s)
+        half = 0.5 * track.width_at(s)
+        nx, ny = -math.sin(h) * half, math.cos(h) * half
+        ax.plot([x - nx, x + nx], [y - ny, y + ny], color="tab:red", lw=2.5)
+    r_min = 1.0 / float(np.abs(track.curvature).max())
+    ax.set_title(f"{track.name}: loop of {len(track.edges)} edges, {track.length:.0f} m, tightest R {r_min:.0f} m, "
+                 f"{len(stop_s)} signalised stop lines (red)", fontsize=9)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path

@@ -1,0 +1,186 @@
+"""Traffic lights and loops through city grids on real SUMO nets (netgenerate / netconvert, libsumo).
+
+* ``sumo_scenarios/user_nets/city_grid.net.xml`` (``city_grid.netgcfg``): a 3 x 3 grid of two-way streets,
+  a static signal program at every junction, four of them shifted by half a cycle; its scenario
+  ``city_grid_signals`` starts the ego about 100 m before a junction (A1) whose light is red for its first 45 s.
+* grids built here with netgenerate: one with long dead-end streets (where a loop that may U-turn goes out
+  and back along one of them), one whose corners are too tight for the ego.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import sumolib
+
+from cosim.control import Requirements
+from cosim.loops import DEFAULT_MIN_RADIUS_M, drivable, is_reverse, passage
+from cosim.paths import DATA_DIR
+from cosim.runner import run_episode
+from cosim.scenario import load_scenario
+from cosim.signals import GREEN, RED, SIGNAL_AHEAD, classify, signal_plan
+from cosim.tracks import load_track
+from cosim.world import World
+
+GRID = DATA_DIR / "user_nets" / "city_grid.net.xml"
+SCENARIO = "city_grid_signals"
+
+
+def _netgenerate(out: Path, *options: str) -> Path:
+    subprocess.run([sumolib.checkBinary("netgenerate"), "--grid", "--offset.disable-normalization", "true",
+                    *options, "-o", str(out)], check=True, capture_output=True)
+    return out
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "cosim.cli", *args], capture_output=True, text=True, timeout=300)
+
+
+def _assert_circuit(net_file: Path, edges: tuple[str, ...]) -> None:
+    """No U-turn, every junction passed once, every passage drivable by the default ego."""
+    net = sumolib.net.readNet(str(net_file), withInternal=True)
+    es = [net.getEdge(e) for e in edges]
+    nodes = [e.getToNode().getID() for e in es]
+    assert len(set(nodes)) == len(nodes), f"a junction is passed twice: {nodes}"
+    for a, b in zip(es, es[1:] + es[:1], strict=True):
+        assert b in a.getOutgoing(), f"{a.getID()} does not lead to {b.getID()}"
+        assert not is_reverse(a, b), f"U-turn {a.getID()} -> {b.getID()}"
+        assert drivable(passage(net, a, b), DEFAULT_MIN_RADIUS_M), f"{a.getID()} -> {b.getID()} is too tight"
+
+
+# ------------------------------------------------------------------------------------------ loops
+def test_city_grid_loop_is_the_perimeter_circuit() -> None:
+    track = load_track(str(GRID))
+    _assert_circuit(GRID, track.edges)
+    # the 3 x 3 grid (bipartite, 9 junctions) has no circuit through all junctions; the longest pass 8 of them,
+    # and of those the perimeter has the fewest turns (4)
+    assert len(track.edges) == 8
+    assert set(track.edges) == {"A0A1", "A1A2", "A2B2", "B2C2", "C2C1", "C1C0", "C0B0", "B0A0"}
+
+
+def test_long_dead_end_streets_do_not_make_a_shuttle(tmp_path: Path) -> None:
+    """Streets of 700 m leading out of the grid to a dead end: out and back along one (1400 m, two U-turns)
+    is longer than any block circuit; the loop found goes around the grid instead."""
+    net = _netgenerate(tmp_path / "long.net.xml", "--grid.number", "3", "--grid.length", "150",
+                       "--grid.attach-length", "700", "--default.junctions.radius", "10")
+    track = load_track(str(net))
+    _assert_circuit(net, track.edges)
+    assert not any("left" in e or "right" in e or "top" in e or "bottom" in e for e in track.edges)
+    assert len(track.edges) == 8
+
+
+def test_bigger_grid_circuit_passes_each_junction_once(tmp_path: Path) -> None:
+    net = _netgenerate(tmp_path / "g4.net.xml", "--grid.number", "4", "--grid.length", "100",
+                       "--grid.attach-length", "50", "--default.junctions.radius", "10")
+    track = load_track(str(net))
+    _assert_circuit(net, track.edges)
+    assert len(track.edges) == 16  # a 4 x 4 grid has circuits through all 16 junctions: the longest is one
+
+
+def test_grid_without_circuit_is_one_line_exit_2(tmp_path: Path) -> None:
+    """netgenerate's default corners (R 1.6 m right, 4.9 m left) are tighter than the ego's 6.8 m."""
+    net = _netgenerate(tmp_path / "tight.net.xml", "--grid.number", "3", "--grid.length", "150")
+    scn = tmp_path / "tight.toml"
+    scn.write_text(f'track = "{net}"\nduration_s = 10.0\n')
+    res = _cli("check", str(scn))
+    assert res.returncode == 2, res.stdout + res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {scn}: track: net tight.net.xml: no circuit")
+    assert "loop_edges" in lines[0]
+    show = _cli("tracks", "show", str(net), "--out", str(tmp_path / "x.png"))
+    assert show.returncode == 2 and "no circuit" in show.stderr and len(show.stderr.strip().splitlines()) == 1
+
+
+def test_tracks_show_draws_the_loop(tmp_path: Path) -> None:
+    out = tmp_path / "grid.png"
+    res = _cli("tracks", "show", str(GRID), "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "loop of 8 edges" in res.stdout and "8 signalised stop lines" in res.stdout
+    assert '"A0A1", "A1A2"' in res.stdout  # the loop_edges line a user can paste
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# ------------------------------------------------------------------------------------------ signals
+def test_stop_lines_are_the_ends_of_the_loop_edges() -> None:
+    track = load_track(str(GRID))
+    plan = signal_plan(track)
+    assert [st.edge for st in plan.stops] == list(track.edges)  # every junction of the loop is signalised
+    for st in plan.stops:
+        x, y, _ = track.pose_at(st.s_m)
+        end = sumolib.net.readNet(str(GRID)).getEdge(st.edge).getLanes()[0].getShape()[-1]
+        assert np.hypot(x - end[0], y - end[1]) < 2.0  # the lane's end (the axis is the lane's centre here)
+
+
+def test_sensor_reads_sumo_state_and_switch_time() -> None:
+    """The reading equals what libsumo says of the stop line ahead, step by step, for 50 s of the program."""
+    import libsumo
+
+    world = World(load_scenario(SCENARIO), requirements=Requirements(sensors=(SIGNAL_AHEAD,)))
+    try:
+        snap = world.reset()
+        seen = set()
+        stop = world.signal_plan.stops[0]
+        for _ in range(500):
+            snap = world.step(0.0, -1.0)  # brake to a stop before A1 and watch its light
+            d, code, t_switch = snap.sensors.readings[SIGNAL_AHEAD.name]
+            state = libsumo.trafficlight.getRedYellowGreenState(stop.tls)
+            assert int(code) == classify(state[stop.links[0][1]])
+            assert t_switch == pytest.approx(libsumo.trafficlight.getNextSwitch(stop.tls)
+                                             - libsumo.simulation.getTime())
+            front = snap.proj.s + 0.5 * world.params.length
+            assert d == pytest.approx(stop.s_m - front, abs=1e-6)
+            seen.add(int(code))
+        assert seen == {RED, GREEN}  # the half-offset light A1: red until 45 s, then green (amber at 87 s)
+    finally:
+        world.close()
+
+
+@pytest.fixture(scope="module")
+def grid_runs() -> dict[str, tuple[dict[str, object], pd.DataFrame]]:
+    out = {}
+    for ctrl in ("fusion", "fusion_safe", "idm_stanley", "sumo"):
+        res = run_episode(SCENARIO, ctrl, duration_s=30.0)
+        out[ctrl] = (res.summary, res.trace)
+    return out
+
+
+def test_fusion_runs_the_red_light_and_it_is_counted(grid_runs: dict) -> None:
+    summary, trace = grid_runs["fusion"]
+    assert summary["red_light_violations"] == 1
+    row = trace[trace["red_light_violation"]]
+    stop = signal_plan(load_track(str(GRID))).stops[0]
+    assert float(row["time"].iloc[0]) < 45.0  # A1 is red until 45 s
+    assert float(row["s"].iloc[0]) + 2.25 == pytest.approx(stop.s_m, abs=2.0)  # its front at the stop line
+
+
+@pytest.mark.parametrize("ctrl", ["fusion_safe", "idm_stanley", "sumo"])
+def test_signal_aware_controllers_stop_at_the_red_light(grid_runs: dict, ctrl: str) -> None:
+    summary, trace = grid_runs[ctrl]
+    assert summary["red_light_violations"] == 0
+    stop = signal_plan(load_track(str(GRID))).stops[0]
+    front = trace["s"] + 2.25
+    waiting = trace[(trace["speed"] < 0.1) & (front < stop.s_m) & (front > stop.s_m - 8.0)]
+    assert len(waiting) >= 100, "it did not wait at the red light for 10 s"
+    assert float(trace["progress_m"].iloc[-1]) < stop.s_m - 15.0  # still there at 30 s (red until 45 s)
+
+
+def test_net_with_unreadable_signals_is_one_line_exit_2(tmp_path: Path) -> None:
+    """A tlLogic whose phases give fewer signals than the loop's connections use: `cosim check` names the
+    scenario, the field and the light, in one line, exit 2 (SUMO itself would fail only when it loads)."""
+    text = GRID.read_text()
+    broken = text.replace('<phase duration="42" state="GGggrrrrGGggrrrr"/>', '<phase duration="42" state="GGgg"/>', 1)
+    assert broken != text
+    net = tmp_path / "broken.net.xml"
+    net.write_text(broken)
+    scn = tmp_path / "broken.toml"
+    scn.write_text(f'track = "{net}"\nduration_s = 10.0\n')
+    res = _cli("check", str(scn))
+    assert res.returncode == 2, res.stdout + res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {scn}: track: net broken.net.xml: tlLogic")
+    assert "phase 0" in lines[0]
