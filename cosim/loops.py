@@ -8,13 +8,15 @@ connections, that
   back along one street;
 * makes no turn tighter than the ego can drive: the junction passage from one edge to the next (SUMO's
   internal lanes) has a mean radius ``R = L_via / |dpsi|`` (``L_via`` [m] the mean length of the via lanes,
-  ``dpsi`` [rad] the change of heading from the end of the edge to the start of the next) of at least
-  ``min_radius_m``, or one so close to it that the ego's tightest arc through the turn stays within
-  ``MAX_CUT_M`` of the passage's own arc at the apex: ``(min_radius_m - R) (1 / cos(dpsi / 2) - 1) <=
-  MAX_CUT_M`` (two arcs tangent to the same two lines are that far apart on the bisector), so the small kinks
-  where a curved road's edges meet pass and a real turn must have the radius. The default ``min_radius_m``
-  is the kinematic turning radius of the default ego, ``wheelbase / tan(max_steer)`` (6.8 m for
-  :class:`cosim.dynamics.VehicleParams`); a connection without internal lanes is not checked;
+  ``dpsi`` [rad] the change of heading from the end of the edge to the start of the next) and a road of
+  width ``W`` [m] (the narrower of the two edges); the ego's centre may use ``W_e = W - ego width`` of it.
+  The widest arc through the turn within that band, the out-in-out line from the outer edge of the band to
+  its inner edge at the apex and back, has the radius ``R_line = R - W_e / 2 + W_e / (1 - cos(dpsi / 2))``;
+  the turn is drivable when ``R_line`` is at least ``min_radius_m`` (small kinks where a curved road's edges
+  meet always are; a U-turn never is). The default ``min_radius_m`` is the kinematic turning radius of the
+  default ego, ``wheelbase / tan(max_steer)`` (6.8 m, :class:`cosim.dynamics.VehicleParams`; ego width
+  1.8 m). It is what the ego can drive, not the line a given controller takes (those that follow the lane
+  centre need ``R`` itself); a connection without internal lanes is not checked;
 * passes each junction (node) once.
 
 Of all such circuits the **longest** (total edge length [m]) is taken; among equally long ones the one with
@@ -33,11 +35,11 @@ import sumolib
 from cosim.dynamics import VehicleParams
 
 MAX_EXPANSIONS = 200_000
-MAX_CUT_M = 0.5  # how far the ego's tightest arc may pass inside a passage's own arc at its apex [m]
 TURN_DEG = 30.0  # a junction passage turning more than this counts as a turn (the tie-break) [deg]
 _DEFAULT = VehicleParams()
 DEFAULT_MIN_RADIUS_M = _DEFAULT.wheelbase / math.tan(_DEFAULT.max_steer)
 """The default ego's kinematic turning radius [m]: wheelbase / tan(max road-wheel angle)."""
+DEFAULT_EGO_WIDTH_M = _DEFAULT.width
 
 
 class NoCircuitError(ValueError):
@@ -46,11 +48,13 @@ class NoCircuitError(ValueError):
 
 @dataclass(frozen=True)
 class Passage:
-    """One edge-to-edge connection the circuit may use: the next edge, its turn [rad] and mean radius [m]."""
+    """One edge-to-edge connection the circuit may use: the next edge, its turn [rad], mean radius [m] and the
+    road's width there [m]."""
 
     to: str
     turn_rad: float
     radius_m: float
+    width_m: float
 
 
 def _heading(shape: list[tuple[float, float]], at_end: bool) -> float:
@@ -64,12 +68,13 @@ def passage(net: sumolib.net.Net, edge: sumolib.net.edge.Edge, nxt: sumolib.net.
     a = _heading(edge.getLanes()[0].getShape(), at_end=True)
     b = _heading(nxt.getLanes()[0].getShape(), at_end=False)
     turn = math.remainder(b - a, 2.0 * math.pi)
+    width = min(sum(ln.getWidth() for ln in edge.getLanes()), sum(ln.getWidth() for ln in nxt.getLanes()))
     conns = edge.getOutgoing().get(nxt, [])
     vias = [c.getViaLaneID() for c in conns if c.getViaLaneID()]
     if not vias or abs(turn) < 1e-3:
-        return Passage(nxt.getID(), turn, math.inf)
+        return Passage(nxt.getID(), turn, math.inf, width)
     length = sum(_via_length(net, v) for v in vias) / len(vias)
-    return Passage(nxt.getID(), turn, length / abs(turn))
+    return Passage(nxt.getID(), turn, length / abs(turn), width)
 
 
 def _via_length(net: sumolib.net.Net, via: str) -> float:
@@ -90,12 +95,20 @@ def is_reverse(a: sumolib.net.edge.Edge, b: sumolib.net.edge.Edge) -> bool:
     return b.getFromNode() is a.getToNode() and b.getToNode() is a.getFromNode()
 
 
-def drivable(p: Passage, min_radius_m: float) -> bool:
-    """Whether an ego of turning radius ``min_radius_m`` [m] can follow passage ``p`` (module docstring)."""
-    if p.radius_m >= min_radius_m:
-        return True
+def line_radius(p: Passage, ego_width_m: float = DEFAULT_EGO_WIDTH_M) -> float:
+    """The radius [m] of the out-in-out line through passage ``p`` (module docstring); 0 for a U-turn."""
+    if math.isinf(p.radius_m):
+        return math.inf
     half = 0.5 * abs(p.turn_rad)
-    return half < 0.5 * math.pi - 1e-6 and (min_radius_m - p.radius_m) * (1.0 / math.cos(half) - 1.0) <= MAX_CUT_M
+    if half >= 0.5 * math.pi - 1e-6:
+        return 0.0
+    band = max(p.width_m - ego_width_m, 0.0)
+    return max(p.radius_m - 0.5 * band, 0.0) + band / (1.0 - math.cos(half))
+
+
+def drivable(p: Passage, min_radius_m: float, ego_width_m: float = DEFAULT_EGO_WIDTH_M) -> bool:
+    """Whether an ego of turning radius ``min_radius_m`` [m] can drive passage ``p`` (module docstring)."""
+    return p.radius_m >= min_radius_m or line_radius(p, ego_width_m) >= min_radius_m
 
 
 def passages(net: sumolib.net.Net, min_radius_m: float) -> dict[str, list[Passage]]:

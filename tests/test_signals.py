@@ -82,15 +82,28 @@ def test_bigger_grid_circuit_passes_each_junction_once(tmp_path: Path) -> None:
     assert len(track.edges) == 16  # a 4 x 4 grid has circuits through all 16 junctions: the longest is one
 
 
-def test_grid_without_circuit_is_one_line_exit_2(tmp_path: Path) -> None:
-    """netgenerate's default corners (R 1.6 m right, 4.9 m left) are tighter than the ego's 6.8 m."""
-    net = _netgenerate(tmp_path / "tight.net.xml", "--grid.number", "3", "--grid.length", "150")
-    scn = tmp_path / "tight.toml"
+def test_tight_corners_are_left_out(tmp_path: Path) -> None:
+    """netgenerate's default corners: right turns of R 1.6 m (out-in-out line 5.7 m) are tighter than the
+    ego's 6.8 m, left turns of R 4.9 m (line 9.0 m) are not: the loop goes round the grid turning left."""
+    net_file = _netgenerate(tmp_path / "tight.net.xml", "--grid.number", "3", "--grid.length", "150")
+    track = load_track(str(net_file))
+    _assert_circuit(net_file, track.edges)
+    net = sumolib.net.readNet(str(net_file), withInternal=True)
+    es = [net.getEdge(e) for e in track.edges]
+    turns = [passage(net, a, b).turn_rad for a, b in zip(es, es[1:] + es[:1], strict=True)]
+    assert sum(t > 1.0 for t in turns) == 4 and not any(t < -0.1 for t in turns)  # 4 left turns, no right turn
+
+
+def test_street_without_circuit_is_one_line_exit_2(tmp_path: Path) -> None:
+    """One two-way street between two junctions: the only closed loop is out and back (two U-turns)."""
+    net = _netgenerate(tmp_path / "street.net.xml", "--grid.x-number", "2", "--grid.y-number", "1",
+                       "--grid.length", "200")
+    scn = tmp_path / "street.toml"
     scn.write_text(f'track = "{net}"\nduration_s = 10.0\n')
     res = _cli("check", str(scn))
     assert res.returncode == 2, res.stdout + res.stderr
     lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {scn}: track: net tight.net.xml: no circuit")
+    assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {scn}: track: net street.net.xml: no circuit")
     assert "loop_edges" in lines[0]
     show = _cli("tracks", "show", str(net), "--out", str(tmp_path / "x.png"))
     assert show.returncode == 2 and "no circuit" in show.stderr and len(show.stderr.strip().splitlines()) == 1
