@@ -224,6 +224,8 @@ def safety_section(res: Results, d: Path) -> list[str]:
             if len(hit) and "impact_speed_sum_mps" in hit else float("nan"),
             "min TTC [s]": float(ttc.min()) if len(ttc) else float("nan"),
             "offroad events": int(pd.to_numeric(g["offroad_events"], errors="coerce").sum()),
+            "red-light violations": int(pd.to_numeric(g["red_light_violations"], errors="coerce").fillna(0).sum())
+            if "red_light_violations" in g else 0,
             "accel bounded [% steps]": 100 * _mean("safety_long_share"),
             "steer bounded [% steps]": 100 * _mean("safety_lat_share"),
             "largest override [-]": float(pd.to_numeric(g["safety_override_max"], errors="coerce").max())
@@ -232,7 +234,8 @@ def safety_section(res: Results, d: Path) -> list[str]:
     return ["## Safety per controller (all scenarios)", "",
             "Impact speed: the relative speed at each collision's first contact. Interventions: steps where a "
             "safety layer bounded the acceleration or the steering (fusion_safe; - for controllers without one); "
-            "largest override: the largest change it made to either command. Avoidable / unavoidable "
+            "largest override: the largest change it made to either command. Red-light violations: the ego's front "
+            "passed a stop line while its signal was red (cosim.signals). Avoidable / unavoidable "
             "(cosim.avoidability): whether braking at the friction limit mu g after t_react = 0.1 s, from the "
             "moment the partner entered the ego's path or braked in it, would have avoided the collision "
             "(for a partner at constant speed: body gap > dv t_react + dv^2 / (2 mu g)); -1 = not recorded.", "",

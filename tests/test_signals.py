@@ -197,3 +197,22 @@ def test_net_with_unreadable_signals_is_one_line_exit_2(tmp_path: Path) -> None:
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {scn}: track: net broken.net.xml: tlLogic")
     assert "phase 0" in lines[0]
+
+
+def test_batch_summary_and_report_show_red_light_violations(tmp_path: Path) -> None:
+    """Through `cosim batch` (workers, summaries, report): fusion's violation is in the summary column and
+    in both report tables; fusion_safe's 0 too."""
+    out = tmp_path / "out"
+    res = _cli("batch", SCENARIO, "--controllers", "fusion,fusion_safe", "--duration", "20", "--out", str(out),
+               "--no-progress", "--workers", "1")
+    assert res.returncode == 0, res.stderr
+    s = pd.read_parquet(out / "summary.parquet").set_index("controller")
+    assert s.loc["fusion", "red_light_violations"] == 1 and s.loc["fusion_safe", "red_light_violations"] == 0
+    report = (out / "report.md").read_text()
+    lines = report.splitlines()
+    at = next(k for k, ln in enumerate(lines) if "red-light violations" in ln and ln.startswith("|"))
+    col = [c.strip() for c in lines[at].strip("|").split("|")].index("red-light violations")
+    table = [ln for ln in lines[at + 2:] if ln.startswith("|")][:2]  # the safety section: one row per controller
+    rows = {ln.strip("|").split("|")[0].strip(): ln.strip("|").split("|")[col].strip() for ln in table}
+    assert rows["fusion"] == "1" and rows["fusion_safe"] == "0", rows
+    assert "red_light_violations" in report  # the per-scenario safety table (cosim.metrics registry)
