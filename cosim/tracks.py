@@ -1,6 +1,8 @@
 """Bundled looped tracks: build their SUMO nets with netconvert (cached) and load them as :class:`Track`.
 
-Sources live in ``sumo_scenarios/tracks/<name>/<name>.nod.xml`` / ``.edg.xml`` (optional ``.con.xml``).
+Sources live in ``sumo_scenarios/tracks/<name>/<name>.nod.xml`` / ``.edg.xml`` (optional ``.con.xml`` and
+``.tll.xml``, the traffic-light programs; nodes of ``type="traffic_light"`` get netconvert's default program,
+and no option here adds or removes lights).
 A bundled track's net is built into the cache folder (``<cache>/tracks/<name>/<name>.net.xml``,
 :func:`cosim.paths.cache_dir`), a track folder of the user's into its own ``build/``; either is rebuilt only
 when the sources, the netconvert options or SUMO's version change (sha256 recorded next to the net).
@@ -50,14 +52,14 @@ def _source_dir(name_or_dir: str | Path) -> Path:
 
 
 def _sources(src: Path) -> list[Path]:
-    """The source files of a track folder, nodes and edges required, connections optional."""
+    """The source files of a track folder, nodes and edges required, connections and signal programs optional."""
     name = src.name
     files = [src / f"{name}.nod.xml", src / f"{name}.edg.xml"]
     for f in files:
         if not f.is_file():
             raise TrackError(f"track {name!r}: missing source file {f}")
-    con = src / f"{name}.con.xml"
-    return files + ([con] if con.is_file() else [])
+    optional = [src / f"{name}.con.xml", src / f"{name}.tll.xml"]  # connections, traffic-light programs
+    return files + [f for f in optional if f.is_file()]
 
 
 def _digest(files: list[Path]) -> str:
@@ -84,8 +86,8 @@ def build_net(name_or_dir: str | Path) -> Path:
     if net.is_file() and stamp.is_file() and stamp.read_text().strip() == digest:
         return net
     cmd = [sumolib.checkBinary("netconvert"), "-n", str(files[0]), "-e", str(files[1])]
-    if len(files) > 2:
-        cmd += ["-x", str(files[2])]
+    for f in files[2:]:  # the signal programs of a .tll.xml are the track's, as netconvert -i reads them
+        cmd += ["-x" if f.name.endswith(".con.xml") else "-i", str(f)]
     with atomic_path(net) as tmp:
         res = subprocess.run([*cmd, "-o", str(tmp), *NETCONVERT_OPTIONS], capture_output=True, text=True,
                              timeout=300, check=False)

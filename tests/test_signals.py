@@ -23,7 +23,7 @@ from cosim.loops import DEFAULT_MIN_RADIUS_M, drivable, is_reverse, passage
 from cosim.paths import DATA_DIR
 from cosim.runner import run_episode
 from cosim.scenario import load_scenario
-from cosim.signals import GREEN, RED, SIGNAL_AHEAD, classify, signal_plan
+from cosim.signals import AMBER, GREEN, RED, SIGNAL_AHEAD, classify, signal_plan
 from cosim.tracks import load_track
 from cosim.world import World
 
@@ -216,3 +216,50 @@ def test_batch_summary_and_report_show_red_light_violations(tmp_path: Path) -> N
     rows = {ln.strip("|").split("|")[0].strip(): ln.strip("|").split("|")[col].strip() for ln in table}
     assert rows["fusion"] == "1" and rows["fusion_safe"] == "0", rows
     assert "red_light_violations" in report  # the per-scenario safety table (cosim.metrics registry)
+
+
+def test_a_track_folders_signal_program_runs_as_written() -> None:
+    """tests/nets/signal_square: netconvert -i reads its .tll.xml (red 30 s, green 27 s, amber 3 s for the
+    loop's link); the sensor follows that program, not netconvert's default (always green here)."""
+    from cosim.scenario import Scenario
+    from cosim.tracks import build_net
+
+    net = build_net(Path(__file__).resolve().parent / "nets" / "signal_square")
+    scn = Scenario.model_validate({"name": "square", "track": str(net), "duration_s": 70.0,
+                                   "ego": {"start_s_m": 150.0, "speed_mps": 0.0}})
+    world = World(scn, requirements=Requirements(sensors=(SIGNAL_AHEAD,)))
+    try:
+        snap = world.reset()
+        states = []
+        for _ in range(650):
+            snap = world.step(0.0, -1.0)  # hold still 40 m before the light
+            states.append((round(snap.time, 1), int(snap.sensors.readings[SIGNAL_AHEAD.name][1])))
+    finally:
+        world.close()
+    by_time = dict(states)
+    # the program starts one step before the episode's time 0 (the insertion step)
+    assert by_time[1.0] == RED and by_time[29.0] == RED and by_time[31.0] == GREEN and by_time[56.0] == GREEN
+    assert by_time[58.5] == AMBER and by_time[61.0] == RED
+
+
+def test_sumo_cars_stop_at_the_red_light() -> None:
+    """The background cars are SUMO's: they queue at red on the loop (SUMO's own junction and signal logic)."""
+    import libsumo
+
+    world = World(load_scenario("city_grid_signals_traffic"), requirements=Requirements(sensors=(SIGNAL_AHEAD,)))
+    try:
+        world.reset()
+        waiting_at_red = 0
+        for _ in range(600):
+            world.step(0.0, -1.0)
+            for vid in libsumo.vehicle.getIDList():
+                if not vid.startswith("bg") or libsumo.vehicle.getSpeed(vid) > 0.1:
+                    continue
+                nxt = libsumo.vehicle.getNextTLS(vid)
+                if nxt and nxt[0][3] in "rR" and nxt[0][2] < 60.0:
+                    waiting_at_red += 1
+        moved = [libsumo.vehicle.getDistance(v) for v in libsumo.vehicle.getIDList() if v.startswith("bg")]
+    finally:
+        world.close()
+    assert waiting_at_red > 100  # car-steps standing before a red light
+    assert max(moved) > 150.0  # and they drive on at green
