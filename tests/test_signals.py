@@ -263,3 +263,15 @@ def test_sumo_cars_stop_at_the_red_light() -> None:
         world.close()
     assert waiting_at_red > 100  # car-steps standing before a red light
     assert max(moved) > 150.0  # and they drive on at green
+
+
+def test_amber_stops_only_when_the_stop_is_comfortable() -> None:
+    """Amber: stop when v^2 / (2 (d - 1 m)) <= 3.0 m/s^2, drive on otherwise; red: always stop; green: never."""
+    from agents.signal_stop import AMBER_COMFORT_DECEL_MPS2, STOP_MARGIN_M, must_stop
+
+    v = 12.0
+    d_edge = STOP_MARGIN_M + v * v / (2.0 * AMBER_COMFORT_DECEL_MPS2)  # 25 m: exactly 3.0 m/s^2
+    assert must_stop(AMBER, d_edge + 0.5, v) and not must_stop(AMBER, d_edge - 0.5, v)
+    assert must_stop(RED, 2.0, v) and must_stop(RED, 150.0, v)
+    assert not must_stop(GREEN, 5.0, v)
+    assert must_stop(AMBER, 3.0, 0.0)  # standing before an amber light: stay
