@@ -9,7 +9,9 @@ signals, as in the paper):
 * **amber**: stop when the ego can stop comfortably, i.e. the constant deceleration that brings it to rest
   ``STOP_MARGIN_M`` before the line, ``v^2 / (2 (d - STOP_MARGIN_M))``, is at most
   ``AMBER_COMFORT_DECEL_MPS2`` = 3.0 m/s^2 (about 0.3 g, the comfortable braking of a driver at an amber
-  light, e.g. the 3.0-3.4 m/s^2 of the ITE's yellow-interval practice); otherwise drive on through it;
+  light, e.g. the 3.0-3.4 m/s^2 of the ITE's yellow-interval practice); also when SUMO says the light turns
+  red before the ego, at its speed, reaches the line (``d / v`` > time to switch) and it can still stop at
+  ``AMBER_FIRM_DECEL_MPS2`` = 6.0 m/s^2; otherwise drive on through it (it clears the line on amber);
 * **green**: nothing.
 
 To stop, the stop line is a stationary leader for the controller's IDM: the virtual gap
@@ -24,23 +26,29 @@ from cosim.sensors import TorcsSensors
 from cosim.signals import AMBER, RED, signal_reading
 
 AMBER_COMFORT_DECEL_MPS2 = 3.0
+AMBER_FIRM_DECEL_MPS2 = 6.0  # the braking accepted at amber when driving on would cross at red [m/s^2]
 STOP_MARGIN_M = 1.0  # the front bumper stops this far before the stop line [m]
 
 
-def must_stop(state: int, distance_m: float, v: float) -> bool:
-    """True when the ego must stop at a stop line ``distance_m`` [m] ahead at speed ``v`` [m/s] (module rule)."""
+def must_stop(state: int, distance_m: float, v: float, to_switch_s: float = math.nan) -> bool:
+    """True when the ego must stop at a stop line ``distance_m`` [m] ahead at speed ``v`` [m/s], its light
+    switching in ``to_switch_s`` [s] (NaN: unknown) (module rule)."""
     if state == RED:
         return True
-    if state == AMBER:
-        room = max(distance_m - STOP_MARGIN_M, 0.1)
-        return max(v, 0.0) ** 2 / (2.0 * room) <= AMBER_COMFORT_DECEL_MPS2
-    return False
+    if state != AMBER:
+        return False
+    v = max(v, 0.0)
+    need = v * v / (2.0 * max(distance_m - STOP_MARGIN_M, 0.1))  # constant deceleration to stop in time
+    if need <= AMBER_COMFORT_DECEL_MPS2:
+        return True
+    red_first = math.isfinite(to_switch_s) and distance_m > v * to_switch_s
+    return red_first and need <= AMBER_FIRM_DECEL_MPS2
 
 
 def signal_gap(sensors: TorcsSensors, v: float, s0_m: float) -> float | None:
     """The gap [m] to the stop line as a stationary IDM leader with standstill gap ``s0_m`` [m], or None when
     the next signal does not ask the ego to stop."""
-    d, state, _ = signal_reading(sensors)
-    if not math.isfinite(d) or not must_stop(state, d, v):
+    d, state, to_switch = signal_reading(sensors)
+    if not math.isfinite(d) or not must_stop(state, d, v, to_switch):
         return None
     return max(d - STOP_MARGIN_M + s0_m, 0.0)

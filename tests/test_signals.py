@@ -275,3 +275,7 @@ def test_amber_stops_only_when_the_stop_is_comfortable() -> None:
     assert must_stop(RED, 2.0, v) and must_stop(RED, 150.0, v)
     assert not must_stop(GREEN, 5.0, v)
     assert must_stop(AMBER, 3.0, 0.0)  # standing before an amber light: stay
+    # 20 m at 12 m/s (4.0 m/s^2 to stop): drive on when it clears the line before red (1.7 s < 2.5 s) ...
+    assert not must_stop(AMBER, 19.0, v, 2.5) and not must_stop(AMBER, 19.0, v)
+    # ... stop when red comes first (1.7 s > 1.0 s) and 6 m/s^2 suffices, not when it does not (10 m: 8 m/s^2)
+    assert must_stop(AMBER, 19.0, v, 1.0) and not must_stop(AMBER, 10.0, v, 0.5)
