@@ -203,6 +203,7 @@ def _track_error_context(args: argparse.Namespace, exc: BaseException) -> str:
     track fails to load (cached, so cheap) and say which of its fields (``track`` or ``loop_edges``) is wrong.
     """
     from cosim.scenario import load_scenario
+    from cosim.signals import signal_plan
     from cosim.tracks import TrackError, load_track
 
     names = list(getattr(args, "scenarios", None) or [getattr(args, "scenario", None)])
@@ -211,7 +212,7 @@ def _track_error_context(args: argparse.Namespace, exc: BaseException) -> str:
             continue
         try:
             scn = load_scenario(name)
-            load_track(scn.track, scn.loop_edges)
+            signal_plan(load_track(scn.track, scn.loop_edges))  # the net's signals are the track's too
         except TrackError:
             field = "loop_edges" if scn.loop_edges is not None and any(
                 r in str(exc) for r in _LOOP_EDGE_REASONS) else "track"

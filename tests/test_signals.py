@@ -197,6 +197,8 @@ def test_net_with_unreadable_signals_is_one_line_exit_2(tmp_path: Path) -> None:
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {scn}: track: net broken.net.xml: tlLogic")
     assert "phase 0" in lines[0]
+    run = _cli("run", str(scn), "--controller", "idm_stanley")  # before SUMO starts, the same line
+    assert run.returncode == 2 and run.stderr.strip() == lines[0]
 
 
 def test_batch_summary_and_report_show_red_light_violations(tmp_path: Path) -> None:
