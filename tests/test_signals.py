@@ -281,3 +281,38 @@ def test_amber_stops_only_when_the_stop_is_comfortable() -> None:
     assert not must_stop(AMBER, 19.0, v, 2.5) and not must_stop(AMBER, 19.0, v)
     # ... stop when red comes first (1.7 s > 1.0 s) and 6 m/s^2 suffices, not when it does not (10 m: 8 m/s^2)
     assert must_stop(AMBER, 19.0, v, 1.0) and not must_stop(AMBER, 10.0, v, 0.5)
+
+
+def test_actuated_programs_are_read_and_obeyed(tmp_path: Path) -> None:
+    """The grid rebuilt with actuated programs (as netconvert makes for OSM imports): the sensor follows SUMO's
+    state and its estimate of the next switch, and fusion_safe crosses no red light in 90 s."""
+    import libsumo
+
+    from cosim.scenario import Scenario
+
+    cfg = DATA_DIR / "user_nets" / "city_grid.netgcfg"
+    net = tmp_path / "actuated.net.xml"
+    subprocess.run([sumolib.checkBinary("netgenerate"), "-c", str(cfg), "--tls.default-type", "actuated",
+                    "-o", str(net)], check=True, capture_output=True)
+    assert 'type="actuated"' in net.read_text()
+    scn = Scenario.model_validate({"name": "actuated", "track": str(net), "duration_s": 90.0,
+                                   "ego": {"start_s_m": 20.0, "speed_mps": 8.0}, "traffic": {"count": 6}})
+    world = World(scn, requirements=Requirements(sensors=(SIGNAL_AHEAD,)))
+    codes = set()
+    try:
+        world.reset()
+        for _ in range(300):
+            snap = world.step(0.0, -1.0)
+            d, code, t_switch = snap.sensors.readings[SIGNAL_AHEAD.name]
+            front = snap.proj.s + 0.5 * world.params.length
+            stop = min(world.signal_plan.stops, key=lambda st: (st.s_m - front) % world.track.length)
+            state = libsumo.trafficlight.getRedYellowGreenState(stop.tls)
+            assert int(code) == classify(state[stop.links[0][1]])
+            assert t_switch == pytest.approx(libsumo.trafficlight.getNextSwitch(stop.tls) - libsumo.simulation.getTime())
+            codes.add(int(code))
+    finally:
+        world.close()
+    assert {RED, GREEN} <= codes, codes  # waiting at A1, red at first, the actuated light changes
+    res = run_episode(scn, "fusion_safe")
+    assert res.summary["status"] == "ok" and res.summary["red_light_violations"] == 0
+    assert res.summary["distance_m"] > 200.0  # it drove on at green
