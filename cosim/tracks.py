@@ -1,6 +1,8 @@
 """Bundled looped tracks: build their SUMO nets with netconvert (cached) and load them as :class:`Track`.
 
-Sources live in ``sumo_scenarios/tracks/<name>/<name>.nod.xml`` / ``.edg.xml`` (optional ``.con.xml``).
+Sources live in ``sumo_scenarios/tracks/<name>/<name>.nod.xml`` / ``.edg.xml`` (optional ``.con.xml`` and
+``.tll.xml``, the traffic-light programs; nodes of ``type="traffic_light"`` get netconvert's default program,
+and no option here adds or removes lights).
 A bundled track's net is built into the cache folder (``<cache>/tracks/<name>/<name>.net.xml``,
 :func:`cosim.paths.cache_dir`), a track folder of the user's into its own ``build/``; either is rebuilt only
 when the sources, the netconvert options or SUMO's version change (sha256 recorded next to the net).
@@ -19,6 +21,7 @@ import sumolib
 from cosim import paths
 from cosim.geometry import Piece, Track, mean_axis
 from cosim.io import atomic_path, write_atomic
+from cosim.loops import NoCircuitError, find_circuit
 from cosim.paths import TRACKS_DIR
 from cosim.trackgen import GeneratedTrack
 
@@ -26,7 +29,6 @@ NETCONVERT_OPTIONS: tuple[str, ...] = (
     "--offset.disable-normalization", "true",  # keep the source coordinates [m]
     "--no-turnarounds", "true",
 )
-_MAX_CYCLE_EXPANSIONS = 200_000
 
 
 class TrackError(ValueError):
@@ -50,14 +52,14 @@ def _source_dir(name_or_dir: str | Path) -> Path:
 
 
 def _sources(src: Path) -> list[Path]:
-    """The source files of a track folder, nodes and edges required, connections optional."""
+    """The source files of a track folder, nodes and edges required, connections and signal programs optional."""
     name = src.name
     files = [src / f"{name}.nod.xml", src / f"{name}.edg.xml"]
     for f in files:
         if not f.is_file():
             raise TrackError(f"track {name!r}: missing source file {f}")
-    con = src / f"{name}.con.xml"
-    return files + ([con] if con.is_file() else [])
+    optional = [src / f"{name}.con.xml", src / f"{name}.tll.xml"]  # connections, traffic-light programs
+    return files + [f for f in optional if f.is_file()]
 
 
 def _digest(files: list[Path]) -> str:
@@ -84,8 +86,8 @@ def build_net(name_or_dir: str | Path) -> Path:
     if net.is_file() and stamp.is_file() and stamp.read_text().strip() == digest:
         return net
     cmd = [sumolib.checkBinary("netconvert"), "-n", str(files[0]), "-e", str(files[1])]
-    if len(files) > 2:
-        cmd += ["-x", str(files[2])]
+    for f in files[2:]:  # the signal programs of a .tll.xml are the track's, as netconvert -i reads them
+        cmd += ["-x" if f.name.endswith(".con.xml") else "-i", str(f)]
     with atomic_path(net) as tmp:
         res = subprocess.run([*cmd, "-o", str(tmp), *NETCONVERT_OPTIONS], capture_output=True, text=True,
                              timeout=300, check=False)
@@ -108,33 +110,13 @@ def _successors(edge: sumolib.net.edge.Edge) -> list[str]:
 
 
 def find_loop(net: sumolib.net.Net, net_file: Path | str = "") -> list[str]:
-    """Longest simple directed cycle of normal edges (by length), starting at its first edge in file order.
-
-    Simple in junctions too: the loop passes each node once, so it never detours down a dead-end side road
-    and back (netconvert's default turnarounds make such edge-simple cycles)."""
-    edges = _normal_edges(net)
-    order = {e.getID(): k for k, e in enumerate(edges)}
-    succ = {e.getID(): _successors(e) for e in edges}
-    length = {e.getID(): e.getLength() for e in edges}
-    to_node = {e.getID(): e.getToNode().getID() for e in edges}
-    best: tuple[float, list[str]] = (0.0, [])
-    expansions = 0
-    for start in order:  # cycles whose smallest-order edge is `start`
-        stack = [(start, [start], frozenset({to_node[start]}), length[start])]
-        while stack:
-            cur, path, nodes, total = stack.pop()
-            expansions += 1
-            if expansions > _MAX_CYCLE_EXPANSIONS:
-                raise TrackError(f"net {Path(net_file).name}: too many cycles to search; give the loop's edges")
-            for nxt in succ[cur]:
-                if nxt == start:
-                    if total > best[0]:
-                        best = (total, path)
-                elif order[nxt] > order[start] and to_node[nxt] not in nodes:
-                    stack.append((nxt, [*path, nxt], nodes | {to_node[nxt]}, total + length[nxt]))
-    if not best[1]:
-        raise TrackError(f"net {Path(net_file).name}: no closed loop of edges found")
-    return best[1]
+    """The automatic loop of a net: the longest circuit without U-turns or turns tighter than the default
+    ego can drive, passing each junction once (:func:`cosim.loops.find_circuit`, which documents the rules
+    and the tie-break), starting at its first edge in file order."""
+    try:
+        return find_circuit(net)
+    except NoCircuitError as exc:
+        raise TrackError(f"net {Path(net_file).name}: {exc}") from None
 
 
 def _check_loop(net: sumolib.net.Net, net_file: Path, edges: list[str]) -> None:
