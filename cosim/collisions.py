@@ -10,6 +10,7 @@ time-to-collision used by the monitor.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from cosim.records import constructor
@@ -263,6 +264,8 @@ class CollisionEvent:
 
     ``rel_speed_mps`` is the impact speed: the magnitude of the two bodies' relative velocity at the first
     contact step [m/s]. ``contact_type`` is one of :data:`CONTACT_TYPES`, at the first contact step.
+    ``other_vclass``, ``other_length_m``, ``other_width_m``: the partner's SUMO class and body [m] ("" and
+    NaN when unknown).
     """
 
     partner: str
@@ -271,6 +274,9 @@ class CollisionEvent:
     rel_speed_mps: float
     sumo_confirmed: bool
     contact_type: str = ""
+    other_vclass: str = ""
+    other_length_m: float = math.nan
+    other_width_m: float = math.nan
 
 
 @dataclass(frozen=True, slots=True)
@@ -285,15 +291,18 @@ class OffroadEvent:
 class EventMonitor:
     """Merges per-step contacts into collision events and per-step off-road flags into off-road events."""
 
-    def __init__(self) -> None:
+    def __init__(self, vclass_of: Mapping[str, str] | None = None) -> None:
+        self._vclass_of = vclass_of if vclass_of is not None else {}  # partner id -> SUMO vehicle class
         self._open: dict[str, list] = {}
         self._offroad: list | None = None
         self.collisions: list[CollisionEvent] = []
         self.offroads: list[OffroadEvent] = []
         self.sumo_reports = 0
 
-    def update(self, time_s: float, contact: Contact, sumo_partners: list[str], track_pos: float) -> tuple[bool, bool]:
-        """Feed one step; returns (new collision this step, new off-road event this step)."""
+    def update(self, time_s: float, contact: Contact, sumo_partners: list[str], track_pos: float,
+               nb: Neighbours | None = None) -> tuple[bool, bool]:
+        """Feed one step (``nb``: this step's neighbours, for the partners' bodies); returns (new collision
+        this step, new off-road event this step)."""
         self.sumo_reports += len(sumo_partners)
         if not contact.partners and not self._open and self._offroad is None and not abs(track_pos) > 1.0:
             return False, False  # the usual step: nothing in contact, on the road, no event open
@@ -308,7 +317,8 @@ class EventMonitor:
                 self._open[pid][2] += 1
                 self._open[pid][4] = self._open[pid][4] or pid in sumo_partners
             else:
-                self._open[pid] = [pid, time_s, 1, rel, pid in sumo_partners, kinds.get(pid, "")]
+                self._open[pid] = [pid, time_s, 1, rel, pid in sumo_partners, kinds.get(pid, ""),
+                                   *self._body(pid, nb)]
                 new_col = True
         off = abs(track_pos) > 1.0
         new_off = False
@@ -322,9 +332,14 @@ class EventMonitor:
             self._close_offroad()
         return new_col, new_off
 
+    def _body(self, pid: str, nb: Neighbours | None) -> tuple[str, float, float]:
+        """The partner's class and body (length, width) [m] as SUMO has them."""
+        k = nb.ids.index(pid) if nb is not None and pid in nb.ids else -1
+        size = (nb.length[k], nb.width[k]) if nb is not None and k >= 0 else (math.nan, math.nan)
+        return self._vclass_of.get(pid, ""), float(size[0]), float(size[1])
+
     def _close_collision(self, pid: str) -> None:
-        p, t, n, rel, conf, kind = self._open.pop(pid)
-        self.collisions.append(CollisionEvent(p, t, n, rel, conf, kind))
+        self.collisions.append(CollisionEvent(*self._open.pop(pid)))
 
     def _close_offroad(self) -> None:
         assert self._offroad is not None
@@ -359,3 +374,12 @@ def collision_columns(events: list[CollisionEvent]) -> dict[str, float | int]:
     for kind in CONTACT_TYPES:
         out[f"collisions_{kind}"] = sum(e.contact_type == kind for e in events)
     return out
+
+
+def collisions_by_vclass(events: list[CollisionEvent]) -> str:
+    """The summary's ``collision_vclasses``: ``class:count`` of the partners, space separated, sorted by class
+    ("" without a collision; ``?`` for a partner of unknown class)."""
+    counts: dict[str, int] = {}
+    for e in events:
+        counts[e.other_vclass or "?"] = counts.get(e.other_vclass or "?", 0) + 1
+    return " ".join(f"{k}:{counts[k]}" for k in sorted(counts))

@@ -19,7 +19,7 @@ from libsumo import TraCIException
 
 from cosim import rules
 from cosim.avoidability import AvoidabilityMonitor
-from cosim.collisions import collision_columns
+from cosim.collisions import collision_columns, collisions_by_vclass
 from cosim.dynamics import VehicleParams
 from cosim.io import atomic_path
 from cosim.metrics import summarize
@@ -152,16 +152,19 @@ def run_episode(
         wall_time_s=time.perf_counter() - t0, sumo_collision_reports=mon.sumo_reports, error=error,
     )
     summary.update(collision_columns(mon.collisions))
+    summary["collision_vclasses"] = collisions_by_vclass(mon.collisions)
     summary.update(avoid.columns())
     summary.update(param_columns(scn.params))
     trace.attrs.update(scenario=scn.name, seed=int(seed), params=dict(scn.params))  # Parquet metadata
     collisions = pd.DataFrame(
         [
             {"partner": c.partner, "time_s": c.time_s, "steps": c.steps, "rel_speed_mps": c.rel_speed_mps,
-             "contact_type": c.contact_type, "sumo_confirmed": c.sumo_confirmed}
+             "contact_type": c.contact_type, "sumo_confirmed": c.sumo_confirmed, "other_vclass": c.other_vclass,
+             "other_length_m": c.other_length_m, "other_width_m": c.other_width_m}
             for c in mon.collisions
         ],
-        columns=["partner", "time_s", "steps", "rel_speed_mps", "contact_type", "sumo_confirmed"],
+        columns=["partner", "time_s", "steps", "rel_speed_mps", "contact_type", "sumo_confirmed", "other_vclass",
+                 "other_length_m", "other_width_m"],
     )
     result = EpisodeResult(trace, summary, collisions)
     if out is not None:

@@ -33,7 +33,15 @@ import sumolib
 
 from cosim.geometry import Track
 from cosim.records import constructor
-from cosim.scenario import Scenario, ego_vclass, traffic_vclass
+from cosim.scenario import MIN_BACKGROUND_SPACING_M, Scenario, ego_vclass
+from cosim.vclasses import (
+    LEGACY_SIZE_M,
+    VehicleType,
+    background_types,
+    class_counts,
+    named_type,
+    start_spacing_m,
+)
 
 try:  # the compiled neighbour read (cosim/_step.c, built by pip install); the Python loop otherwise
     import cosim._step as _step
@@ -49,7 +57,7 @@ MAX_ROUTE_REPEAT = 2_000  # ... but at most this often (2000 laps of 1 km at 30 
 CONTEXT_RANGE_M = 200.0
 # keepRoute bits for moveToXY: bit 1 = place at the exact position (lateral offset kept, even off the lanes)
 MOVE_EXACT = 2
-OTHER_LENGTH_M, OTHER_WIDTH_M = 4.5, 1.8  # body of every non-ego car [m]
+OTHER_LENGTH_M, OTHER_WIDTH_M = LEGACY_SIZE_M  # body of a non-ego car of no named class [m] (cosim.vclasses)
 
 
 class SumoError(RuntimeError):
@@ -178,6 +186,7 @@ class SumoSession:
         self.running = False
         self.time = 0.0
         self.named_ids: tuple[str, ...] = tuple(v.id for v in scenario.vehicles)
+        self.vclass_of: dict[str, str] = {}  # SUMO vehicle class of each vehicle written to the routes
 
     # ----------------------------------------------------------------------------------------- set-up
     def _fail(self, what: str, exc: BaseException) -> SumoError:
@@ -188,7 +197,7 @@ class SumoSession:
         # SUMO copies a repeated route into every vehicle: repeat only as often as an episode can need
         laps = math.ceil(self.scenario.duration_s * MAX_SPEED_FOR_ROUTES_MPS / self.track.length) + 2
         repeat = min(laps, MAX_ROUTE_REPEAT)
-        ego_cls, other_cls = ego_vclass(self.scenario, self.track), traffic_vclass(self.scenario, self.track)
+        ego_cls = ego_vclass(self.scenario, self.track)
         routes = []
         for k in range(len(edges)):
             rot = " ".join(edges[k:] + edges[:k])
@@ -196,13 +205,16 @@ class SumoSession:
         # named cars placed off their lane centre keep that offset (sublane model; only then, so plain
         # scenarios keep the vType they always had)
         named_lat = ' latAlignment="arbitrary"' if any(v.lateral_offset_m for v in self.scenario.vehicles) else ""
+        bg = {t.id: t for t, _ in background_types(self.scenario, self.track)}
+        named = {t.id: t for t in (named_type(self.scenario, self.track, k) for k in range(len(self.scenario.vehicles)))}
+        speed = f'sigma="{tr.sigma}" speedFactor="normc({tr.speed_factor},{tr.speed_dev},0.2,2.0)"'
         text = "\n".join(
             [
                 "<routes>",
-                f'  <vType id="{BG_TYPE}" vClass="{other_cls}" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" sigma="{tr.sigma}" '
-                f'speedFactor="normc({tr.speed_factor},{tr.speed_dev},0.2,2.0)"/>',
-                f'  <vType id="{NAMED_TYPE}" vClass="{other_cls}" length="{OTHER_LENGTH_M}" width="{OTHER_WIDTH_M}" '
-                f'sigma="0" speedFactor="1"{named_lat}/>',
+                *(f'  <vType id="{t.id}" vClass="{t.vclass}" length="{t.length}" width="{t.width}" {speed}/>'
+                  for t in bg.values()),
+                *(f'  <vType id="{t.id}" vClass="{t.vclass}" length="{t.length}" width="{t.width}" '
+                  f'sigma="0" speedFactor="1"{named_lat}/>' for t in named.values()),
                 f'  <vType id="{EGO_TYPE}" vClass="{ego_cls}" length="{self.ego_length}" width="{self.ego_width}" '
                 'sigma="0" speedFactor="1" color="1,0,0"/>',
                 *routes,
@@ -291,27 +303,37 @@ class SumoSession:
         scn = self.scenario
         ego_s = scn.ego.start_s_m
         ego_lane = self.track.lane_at(scn.ego.lateral_offset_m, ego_s)
-        classes = {EGO_TYPE: ego_vclass(scn, self.track), NAMED_TYPE: traffic_vclass(scn, self.track),
-                   BG_TYPE: traffic_vclass(scn, self.track)}
 
-        def veh(vid: str, vtype: str, s: float, lane: int, length: float, speed: str, checks: bool,
-                lat_m: float = 0.0) -> str:
-            route, pos, lane = self._place(s, lane, length, classes[vtype])
+        def veh(vid: str, vt: VehicleType, s: float, lane: int, speed: str, checks: bool, lat_m: float = 0.0) -> str:
+            route, pos, lane = self._place(s, lane, vt.length, vt.vclass)
+            self.vclass_of[vid] = vt.vclass
             extra = "" if checks else ' insertionChecks="none"'
             if lat_m:
                 extra += f' departPosLat="{lat_m:.3f}"'
-            return (f'  <vehicle id="{vid}" type="{vtype}" route="{route}" depart="0" departPos="{pos:.2f}" '
+            return (f'  <vehicle id="{vid}" type="{vt.id}" route="{route}" depart="0" departPos="{pos:.2f}" '
                     f'departLane="{lane}" departSpeed="{speed}"{extra}/>')
 
-        out = [veh(EGO_ID, EGO_TYPE, ego_s, ego_lane, self.ego_length, f"{scn.ego.speed_mps:.3f}", False)]
+        ego_t = VehicleType(EGO_TYPE, ego_vclass(scn, self.track), self.ego_length, self.ego_width)
+        out = [veh(EGO_ID, ego_t, ego_s, ego_lane, f"{scn.ego.speed_mps:.3f}", False)]
         taken: list[tuple[float, int]] = [(ego_s, ego_lane)]
-        for v in scn.vehicles:
+        for k, v in enumerate(scn.vehicles):
             s = (ego_s + v.ahead_m) % self.track.length
-            out.append(veh(v.id, NAMED_TYPE, s, v.lane, OTHER_LENGTH_M, f"{v.speed_mps:.3f}", False,
+            out.append(veh(v.id, named_type(scn, self.track, k), s, v.lane, f"{v.speed_mps:.3f}", False,
                            v.lateral_offset_m))
             taken.append((s, v.lane))
-        for k, (s, lane) in enumerate(self._background_slots(taken)):
-            out.append(veh(f"bg{k}", BG_TYPE, s, lane, OTHER_LENGTH_M, "max", True))
+        slots = self._background_slots(taken)
+        for k, ((s, lane), vt) in enumerate(zip(slots, self._background_classes(len(slots)), strict=True)):
+            out.append(veh(f"bg{k}", vt, s, lane, "max", True))
+        return out
+
+    def _background_classes(self, n: int) -> list[VehicleType]:
+        """The type of each of the ``n`` background cars: the shares' counts, in a seeded order."""
+        types = background_types(self.scenario, self.track)
+        if len(types) == 1:
+            return [types[0][0]] * n
+        counts = class_counts(tuple(share for _, share in types), n)
+        out = [t for (t, _), m in zip(types, counts, strict=True) for _ in range(m)]
+        np.random.default_rng([self.seed, 22]).shuffle(out)  # its own stream: the slots' draws stay as they were
         return out
 
     def _background_slots(self, taken: list[tuple[float, int]]) -> list[tuple[float, int]]:
@@ -330,6 +352,8 @@ class SumoSession:
         for i in np.argsort(-(weights / weights.sum() * n - counts))[: n - counts.sum()]:
             counts[i] += 1
         ego_s = taken[0][0]
+        min_spacing = start_spacing_m(background_types(self.scenario, self.track), MIN_BACKGROUND_SPACING_M)
+        named_clear = 12.0 + min_spacing - MIN_BACKGROUND_SPACING_M  # from a named vehicle on the lane [m]
         slots: list[tuple[float, int]] = []
         for lane in range(lanes):
             m = int(counts[lane])
@@ -337,16 +361,16 @@ class SumoSession:
                 continue
             free = L - tr.clear_ahead_m - tr.clear_behind_m
             spacing = free / m
-            if spacing < 8.0:
+            if spacing < min_spacing:
                 raise SumoError(
                     f"scenario {self.scenario.name!r}: traffic: {n} vehicles do not fit on the "
-                    f"{L:.0f} m loop (lane {lane} would need {m} cars {spacing:.1f} m apart, min 8 m)"
+                    f"{L:.0f} m loop (lane {lane} would need {m} cars {spacing:.1f} m apart, min {min_spacing:g} m)"
                 )
             base = ego_s + tr.clear_ahead_m + spacing * (np.arange(m) + 0.5)
-            jitter = rng.uniform(-0.25, 0.25, m) * (spacing - 8.0)
+            jitter = rng.uniform(-0.25, 0.25, m) * (spacing - min_spacing)
             for s in (base + jitter) % L:
-                if any(ln == lane and abs(self.track.delta_s(s, ts_)) < 12.0 for ts_, ln in taken[1:]):
-                    s = (s + 12.0) % L
+                if any(ln == lane and abs(self.track.delta_s(s, ts_)) < named_clear for ts_, ln in taken[1:]):
+                    s = (s + named_clear) % L
                 slots.append((float(s), lane))
         return slots
 

@@ -208,7 +208,7 @@ def _slots(data: dict) -> Iterator[tuple[str, str, str, Any, Any]]:
                 if key == "vehicle" and isinstance(v, dict) and not _is_distribution(v):
                     for pk in v:
                         yield f"ego.vehicle.{pk}", "ego.vehicle", pk, v, pk
-                elif isinstance(v, list):
+                elif isinstance(v, list) and key != "classes":  # traffic.classes: tables, not numbers
                     for i in range(len(v)):
                         yield f"{section}.{key}.{i}", section, key, v, i
                 else:

@@ -179,7 +179,7 @@ class World:
         self._rays: tuple[RaySensor, ...] = tuple(x for x in wanted if isinstance(x, RaySensor))
         self._others: tuple[Sensor, ...] = tuple(x for x in wanted if not isinstance(x, RaySensor | FieldSensor))
         self._no_track = np.full(len(RANGE_FINDERS.angles_deg), np.nan)
-        self.monitor = EventMonitor()
+        self.monitor = EventMonitor(self.session.vclass_of)
         self.state: dynamics.VehicleState | None = None
         self.snapshot: Snapshot | None = None
 
@@ -210,7 +210,7 @@ class World:
 
     def _begin_episode(self, start_s: float) -> Snapshot:
         scn = self.scenario
-        self.monitor = EventMonitor()
+        self.monitor = EventMonitor(self.session.vclass_of)
         self._pending = list(enumerate(scn.events))
         x, y, heading = self.track.pose_at(start_s, scn.ego.lateral_offset_m)
         if self.ego_by_sumo:
@@ -273,7 +273,7 @@ class World:
         sensors = self._sensors(frame, rays, opponents, invalid)
         clock.lap("sensors")
         sumo_partners = self.session.sumo_collisions() if contact.partners else []
-        new_col, new_off = self.monitor.update(t, contact, sumo_partners, sensors.track_pos)
+        new_col, new_off = self.monitor.update(t, contact, sumo_partners, sensors.track_pos, nb)
         clock.lap("monitor")
         snap = _new_snapshot(
             time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,

@@ -27,13 +27,15 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
         raise ScenarioError(
             src, "ego.lateral_offset_m", f"{scn.ego.lateral_offset_m} m is off the {start_w:.1f} m road"
         )
-    for field, vclass in (("ego.vclass", ego_vclass(scn, track)), ("traffic.vclass", traffic_vclass(scn, track))):
+    classes = [("ego.vclass", ego_vclass(scn, track)), ("traffic.vclass", traffic_vclass(scn, track))]
+    classes += [(f"traffic.classes[{k}].vclass", c.vclass) for k, c in enumerate(scn.traffic.classes)]
+    classes += [(f"vehicles[{k}].vclass", v.vclass) for k, v in enumerate(scn.vehicles) if v.vclass]
+    for field, vclass in classes:
         blocked = track.edges_forbidding(vclass)
         if blocked:
             lanes = [ln for ln in track.lanes_forbidding(vclass) if ln.rsplit("_", 1)[0] in blocked]
             raise ScenarioError(src, field, f"vehicle class {vclass!r} may not use lanes {', '.join(lanes)} "
-                                "(no lane of their edge allows it): set [ego] vclass / [traffic] vclass to a class "
-                                "the net allows")
+                                "(no lane of their edge allows it): choose a class the net allows")
     ego_lane = track.lane_at(scn.ego.lateral_offset_m, scn.ego.start_s_m)
     edge, _ = track.edge_at(scn.ego.start_s_m)
     vc = ego_vclass(scn, track)
@@ -91,13 +93,15 @@ def _check_traffic_fits(scn: Scenario, track: Track, src: str) -> None:
             src, "traffic", f"clear_ahead_m + clear_behind_m = {tr.clear_ahead_m + tr.clear_behind_m} m "
             f"leave no room on the {track.length:.0f} m loop"
         )
+    from cosim.vclasses import background_types, start_spacing_m
+
+    least = start_spacing_m(background_types(scn, track), MIN_BACKGROUND_SPACING_M)
     for lane, m in enumerate(background_lane_counts(tr, n, track.lanes)):
-        if m and free / m < MIN_BACKGROUND_SPACING_M:
-            fit = int(free // MIN_BACKGROUND_SPACING_M)
+        if m and free / m < least:
+            fit = int(free // least)
             raise ScenarioError(
                 src, field, f"{n} vehicles do not fit on the {track.length:.0f} m loop (lane {lane} would "
-                f"need {m} cars {free / m:.1f} m apart, min {MIN_BACKGROUND_SPACING_M:.0f} m: at most "
-                f"{fit} per lane)"
+                f"need {m} cars {free / m:.1f} m apart, min {least:g} m: at most {fit} per lane)"
             )
 
 

@@ -40,6 +40,9 @@ def _check_vclass(v: str | None) -> str | None:
     return v
 
 
+BodyLength = Annotated[float, Field(gt=0, le=60.0, allow_inf_nan=False)]  # cosim.vclasses.MAX_LENGTH_M [m]
+BodyWidth = Annotated[float, Field(gt=0, le=5.0, allow_inf_nan=False)]  # cosim.vclasses.MAX_WIDTH_M [m]
+
 
 class _Frozen(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=False, validate_default=True)
@@ -97,6 +100,21 @@ class EgoSpec(_Frozen):
         return v
 
 
+class ClassShare(_Frozen):
+    """One vehicle class of the background traffic: its SUMO vClass, its share of the cars and its size.
+
+    ``length_m`` / ``width_m`` unset: SUMO's default type for that class (cosim.vclasses.sumo_class_sizes).
+    """
+
+    vclass: str = Field(description="SUMO vehicle class (passenger, truck, bus, motorcycle, ...)")
+    share: Annotated[float, Field(gt=0, le=1, allow_inf_nan=False)] = Field(
+        description="share of the background cars of this class (the shares sum to 1)")
+    length_m: BodyLength | None = Field(default=None, description="body length [m]; None = SUMO's for the class")
+    width_m: BodyWidth | None = Field(default=None, description="body width [m]; None = SUMO's for the class")
+
+    _vclass = field_validator("vclass")(classmethod(lambda cls, v: _check_vclass(v)))
+
+
 class TrafficSpec(_Frozen):
     count: Annotated[int, Field(ge=0, le=2000)] | None = Field(
         default=None, description="number of background vehicles (or give density_per_km)"
@@ -121,7 +139,23 @@ class TrafficSpec(_Frozen):
         default=None, description="SUMO vehicle class of the background and named cars; None = as the ego's"
     )
 
+    classes: list[ClassShare] = Field(
+        default_factory=list, description="mix of vehicle classes with shares; empty = all of class vclass"
+    )
+
     _vclass = field_validator("vclass")(classmethod(lambda cls, v: _check_vclass(v)))
+
+    @field_validator("classes")
+    @classmethod
+    def _shares(cls, v: list[ClassShare]) -> list[ClassShare]:
+        total = sum(c.share for c in v)
+        if v and abs(total - 1.0) > 1e-6:
+            raise ValueError(f"the shares sum to {total:g}, not 1")
+        names = [c.vclass for c in v]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"class {dup[0]!r} is listed twice")
+        return v
 
     @model_validator(mode="after")
     def _count_or_density(self) -> TrafficSpec:
@@ -129,6 +163,8 @@ class TrafficSpec(_Frozen):
             raise ValueError("give either count or density_per_km, not both")
         if self.lane_weights is not None and (not self.lane_weights or sum(self.lane_weights) <= 0):
             raise ValueError("lane_weights must have a positive sum")
+        if self.classes and self.vclass is not None:
+            raise ValueError("give either vclass or classes, not both")
         return self
 
     def vehicle_count(self, loop_length_m: float) -> int:
@@ -150,6 +186,13 @@ class NamedVehicle(_Frozen):
     speed_mps: Speed = Field(default=10.0, description="initial and desired speed [m/s]")
     keep_speed: bool = Field(default=True, description="hold speed_mps as its maximum (a slow or stopped car)")
     lane_change: bool = Field(default=False, description="may change lanes on its own")
+    vclass: str | None = Field(default=None, description="SUMO vehicle class; None = the traffic's vclass")
+    length_m: BodyLength | None = Field(
+        default=None, description="body length [m]; None = SUMO's for its class (4.5 m when no class is named)")
+    width_m: BodyWidth | None = Field(
+        default=None, description="body width [m]; None = SUMO's for its class (1.8 m when no class is named)")
+
+    _vclass = field_validator("vclass")(classmethod(lambda cls, v: _check_vclass(v)))
 
     @field_validator("id")
     @classmethod
@@ -190,6 +233,44 @@ class EventSpec(_Frozen):
             raise ValueError("decel_mps2 goes with action brake, and brake needs it")
         return self
 
+
+
+MAX_MU = 2.0  # highest road friction accepted [-] (racing slicks on dry asphalt reach about 1.7)
+
+
+class FrictionStretch(_Frozen):
+    """A stretch of the loop with its own road friction (a wet patch): by arc length or by SUMO edge ids.
+
+    ``from_s_m`` > ``to_s_m`` crosses the loop's start. ``mu`` is the road's friction coefficient, SUMO's
+    lane ``friction`` (1 = dry asphalt); the ego's tyre-road friction is ``[ego.vehicle] mu`` times it.
+    """
+
+    from_s_m: NonNegFloat | None = Field(default=None, description="start of the stretch: arc length [m]")
+    to_s_m: NonNegFloat | None = Field(default=None, description="end of the stretch: arc length [m]")
+    edges: list[Annotated[str, Field(min_length=1)]] | None = Field(
+        default=None, description="SUMO edge ids of the loop the stretch covers (instead of from_s_m/to_s_m)")
+    mu: Annotated[float, Field(gt=0, le=MAX_MU, allow_inf_nan=False)] = Field(
+        description="road friction coefficient [-] (1 dry, about 0.5-0.7 wet, 0.1-0.3 snow or ice)")
+
+    @model_validator(mode="after")
+    def _where(self) -> FrictionStretch:
+        by_s = self.from_s_m is not None or self.to_s_m is not None
+        if by_s == (self.edges is not None):
+            raise ValueError("give either from_s_m and to_s_m or edges")
+        if by_s and (self.from_s_m is None or self.to_s_m is None):
+            raise ValueError("give both from_s_m and to_s_m")
+        if self.from_s_m is not None and self.from_s_m == self.to_s_m:
+            raise ValueError("from_s_m equals to_s_m: the stretch is empty")
+        if self.edges is not None and not self.edges:
+            raise ValueError("edges is empty")
+        return self
+
+
+class RoadSpec(_Frozen):
+    """The road surface: friction stretches on top of the net's own lane ``friction`` (1 where unset)."""
+
+    friction: list[FrictionStretch] = Field(
+        default_factory=list, description="stretches with their own mu; a later stretch wins where they overlap")
 
 
 class SumoSpec(_Frozen):
@@ -240,6 +321,7 @@ class Scenario(_Frozen):
     vehicles: list[NamedVehicle] = Field(default_factory=list)
     events: list[EventSpec] = Field(default_factory=list)
     sumo: SumoSpec = Field(default_factory=SumoSpec)
+    road: RoadSpec = Field(default_factory=RoadSpec)
     bounds: dict[str, Bounds] = Field(
         default_factory=dict, description="controller name -> the bounds the regression suite asserts"
     )
