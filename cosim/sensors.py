@@ -40,6 +40,7 @@ if TYPE_CHECKING:
     from cosim.collisions import Contact
     from cosim.dynamics import VehicleState
     from cosim.geometry import Projection, Track
+    from cosim.road import FrictionMap
     from cosim.session import Neighbours
 
 TRACK_ANGLES_DEG: tuple[float, ...] = (
@@ -84,7 +85,8 @@ class TorcsSensors:
 
 @dataclass(frozen=True, slots=True)
 class Frame:
-    """What a sensor sees at one step: the ego's state, its projection on the track, the neighbours."""
+    """What a sensor sees at one step: the ego's state, its projection on the track, the neighbours, the
+    road friction along the loop (:mod:`cosim.road`; None: dry everywhere)."""
 
     time: float
     state: VehicleState
@@ -92,6 +94,7 @@ class Frame:
     track: Track
     neighbours: Neighbours
     contact: Contact
+    friction: FrictionMap | None = None
 
 
 @runtime_checkable

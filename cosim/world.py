@@ -18,6 +18,7 @@ drives the ego). ``on_stage(name, seconds)``, when given, is called after every 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -31,6 +32,7 @@ from cosim.collisions import Box, Contact, EventMonitor, check_contacts
 from cosim.control import DEFAULT_REQUIREMENTS, Requirements
 from cosim.geometry import Projection, Track
 from cosim.records import constructor
+from cosim.road import friction_map
 from cosim.scenario import Scenario, check_against_track
 from cosim.sensors import (
     FOCUS,
@@ -167,6 +169,8 @@ class World:
         self.params = dynamics.VehicleParams(**cast("dict[str, Any]", scenario.ego.vehicle))
         self.model: dynamics.VehicleModel = dynamics.vehicle_model(scenario.ego.model)
         check_against_track(scenario, self.track, self.params.length, self.params.width)
+        self.friction = friction_map(scenario, self.track)
+        self._wet: dict[float, dynamics.VehicleParams] = {}  # road mu -> the ego's params on it
         self.requirements = requirements
         self.ego_by_sumo = requirements.sumo_drives
         self.on_stage = on_stage
@@ -220,7 +224,7 @@ class World:
         self._progress = 0.0
         if not self.ego_by_sumo:
             # the others were inserted and move during the next step: the ego coasts through it with them
-            self.state = self.model.step(self.params, self.state, 0.0, 0.0, self.dt)
+            self.state = self.model.step(self.params_here(), self.state, 0.0, 0.0, self.dt)
             self.session.move_ego(self.state.x, self.state.y, self.state.yaw, self.state.speed)
         self.session.step()
         self._t0 = self.session.time  # episode time is 0 at the first snapshot
@@ -235,7 +239,7 @@ class World:
         steer, bad_s = _sanitise(steer)
         accel, bad_a = _sanitise(accel)
         if not self.ego_by_sumo:
-            self.state = st = self.model.step(self.params, self.state, steer, accel, self.dt)
+            self.state = st = self.model.step(self.params_here(), self.state, steer, accel, self.dt)
             clock.lap("dynamics")
             self.session.move_ego(st.x, st.y, st.yaw, st.speed)
             clock.lap("move")
@@ -245,6 +249,16 @@ class World:
         clock.lap("events")
         self.snapshot = self._observe(steer, accel, bad_s or bad_a, fired, clock)
         return self.snapshot
+
+    def params_here(self) -> dynamics.VehicleParams:
+        """The ego's parameters on the road under its centre: tyre mu x the road's mu there (cosim.road)."""
+        mu = self.friction.mu_at(self._s_prev)
+        if mu == 1.0:
+            return self.params  # dry road: the very parameters (the compiled step caches their packing)
+        got = self._wet.get(mu)
+        if got is None:
+            got = self._wet[mu] = dataclasses.replace(self.params, mu=self.params.mu * mu)
+        return got
 
     def close(self) -> None:
         """Close open events and SUMO."""
@@ -265,7 +279,7 @@ class World:
         contact = self._contacts(st, nb)
         clock.lap("contacts")
         t = self.session.time - self._t0
-        frame = _new_frame(t, st, proj, self.track, nb, contact)
+        frame = _new_frame(t, st, proj, self.track, nb, contact, self.friction)
         rays = {r.name: r.measure(frame) for r in self._rays}
         clock.lap("rays")
         opponents = OPPONENTS.measure(frame)

@@ -58,6 +58,9 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
         if abs(v.ahead_m) < vehicle_length_m and abs(lane_y - scn.ego.lateral_offset_m) < vehicle_width_m:
             raise ScenarioError(src, f"vehicles[{k}]", f"{v.id!r} is placed on top of the ego")
     _check_traffic_fits(scn, track, src)
+    from cosim.road import friction_map
+
+    friction_map(scn, track)  # stretches on the loop, the net's lane friction readable
     for k, ev in enumerate(scn.events):
         if ev.lane is not None and ev.lane >= track.lanes:
             raise ScenarioError(src, f"events[{k}].lane", f"lane {ev.lane} does not exist (track has {track.lanes})")
