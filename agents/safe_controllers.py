@@ -28,6 +28,8 @@ from agents.fusion import FusionWeights, fuse
 from agents.inference import DDPGController  # torch-free
 from agents.safety import (
     FALLBACK_ACCEL,
+    OTHER_LENGTH_M,
+    OTHER_WIDTH_M,
     EgoState,
     LaneChoiceParams,
     LaneChooser,
@@ -60,8 +62,7 @@ from cosim.sensors import TorcsSensors
 # braking at the profile's speed) and 4.5 m/s^2 planned braking; the speed-profile variants keep the defaults
 FUSION_SAFE_PROFILE = SpeedProfileParams(lat_share=0.75, a_brake_mps2=4.5)
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
-OTHER_WIDTH_M = 1.8  # body width assumed for the other vehicles [m] (SUMO's vehicles here)
-OTHER_LENGTH_M = 4.5
+# the sums of half sizes below are for a default other body; each Obstacle adds its own (agents.safety)
 
 
 @dataclass(frozen=True)
@@ -350,7 +351,7 @@ class SafeFusionController:
         p = self.params
         out = _Lead()
         for ob in obs:
-            if ob.ds <= self._half_lengths or not in_path(ob, ego, self._half_widths, p.lat_margin_m,
+            if ob.ds <= self._half_lengths + ob.extra_half_length or not in_path(ob, ego, self._half_widths, p.lat_margin_m,
                                                          p.path_horizon_s, self.lanes.e_ref):
                 continue  # beside (bodies overlapping lengthwise: braking cannot help, the lane check's) or not in the path
             v = max(ego.v_s, 0.0)
@@ -375,10 +376,10 @@ class SafeFusionController:
         if p.cut_in_decel_mps2 <= 0.0:
             return math.inf
         v = max(ego.v_s, 0.0)
-        next_lane = self._half_widths + p.lat_margin_m + self.track.lane_width
         bound = math.inf
         for ob in obs:
-            if ob.ds <= self._half_lengths or ob.v_s >= v or abs(ob.e - ego.e) > next_lane:
+            next_lane = self._half_widths + ob.extra_half_width + p.lat_margin_m + self.track.lane_width
+            if ob.ds <= self._half_lengths + ob.extra_half_length or ob.v_s >= v or abs(ob.e - ego.e) > next_lane:
                 continue  # beside or behind, faster, or beyond the next lane
             if in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s, self.lanes.e_ref):
                 continue  # a lead: IDM and the barrier's
@@ -404,9 +405,10 @@ class SafeFusionController:
             rel = ob.v_s - ego.v_s
             near = min(abs(ob.ds), abs(ob.ds + rel * t)) if (ob.ds > 0) == (ob.ds + rel * t > 0) else 0.0
             side = ob.e - ego.e
-            if near > self._half_lengths + p.long_margin_m or abs(side) < self._half_widths:
+            hw = self._half_widths + ob.extra_half_width  # the ego's and this body's half widths
+            if near > self._half_lengths + ob.extra_half_length + p.long_margin_m or abs(side) < hw:
                 continue  # not beside the ego within the horizon, or in its lane (the envelope's business)
-            clear = self._half_widths + p.lat_margin_m
+            clear = hw + p.lat_margin_m
             if side > 0.0:
                 hi = min(hi, steer_to(ob.e + ob.v_e * t - clear))
             else:

@@ -194,6 +194,23 @@ class Obstacle:
     gap: float
     v_s: float
     v_e: float
+    length: float = 4.5
+    width: float = 1.8
+    """Its body [m] (``TorcsSensors.nearby_size``; 4.5 x 1.8 m, :data:`OTHER_LENGTH_M` x :data:`OTHER_WIDTH_M`,
+    when the sensors give none)."""
+
+    @property
+    def extra_half_length(self) -> float:
+        """Half its length beyond the default body's [m]: added to sums of half lengths made for that body."""
+        return 0.5 * (self.length - OTHER_LENGTH_M)
+
+    @property
+    def extra_half_width(self) -> float:
+        """Half its width beyond the default body's [m]: added to sums of half widths made for that body."""
+        return 0.5 * (self.width - OTHER_WIDTH_M)
+
+
+OTHER_LENGTH_M, OTHER_WIDTH_M = 4.5, 1.8  # the body assumed for a vehicle whose size the sensors do not give [m]
 
 
 @dataclass(frozen=True, slots=True)
@@ -240,8 +257,9 @@ def obstacles(sensors: TorcsSensors, track: Track, ego: EgoState) -> list[Obstac
     vx_e = float(sensors.speed_x) * KMH_TO_MPS
     vy_e = float(sensors.speed_y) * KMH_TO_MPS
     vel = sensors.nearby_velocity or ((0.0, 0.0),) * len(sensors.nearby)
+    sizes = sensors.nearby_size or ((OTHER_LENGTH_M, OTHER_WIDTH_M),) * len(sensors.nearby)
     out = []
-    for (bx, by, gap), (rvx, rvy) in zip(sensors.nearby, vel, strict=False):
+    for (bx, by, gap), (rvx, rvy), (length, width) in zip(sensors.nearby, vel, sizes, strict=False):
         if not math.isfinite(bx + by + gap + rvx + rvy):
             continue  # a broken reading is no vehicle (the caller flags invalid input)
         px, py = x0 + bx * c - by * s, y0 + bx * s + by * c
@@ -251,7 +269,8 @@ def obstacles(sensors: TorcsSensors, track: Track, ego: EgoState) -> list[Obstac
         ax, ay = rvx + vx_e, rvy + vy_e  # its velocity in the ego's body frame
         wx, wy = ax * c - ay * s, ax * s + ay * c
         out.append(Obstacle(track.delta_s(ego.s, p.s), p.e, float(gap),
-                            wx * math.cos(h) + wy * math.sin(h), -wx * math.sin(h) + wy * math.cos(h)))
+                            wx * math.cos(h) + wy * math.sin(h), -wx * math.sin(h) + wy * math.cos(h),
+                            float(length), float(width)))
     return out
 
 
@@ -260,7 +279,7 @@ def in_path(ob: Obstacle, ego: EgoState, half_widths: float, lat_margin: float, 
     """Whether the vehicle overlaps the ego's lateral band now or within ``horizon_s`` [s] (both move
     sideways at their present rates, the ego's rate counted only toward the vehicle, and, when the ego is
     moving toward its lateral reference ``e_ref`` [m] (a lane change), only as far as that reference)."""
-    reach = half_widths + lat_margin
+    reach = half_widths + ob.extra_half_width + lat_margin  # half_widths: the ego's and a default body's
     for t in (0.0, 0.5 * horizon_s, horizon_s):
         e_o = ob.e + ob.v_e * t
         toward = ego.v_e * t if (ego.v_e > 0.0) == (e_o > ego.e) else 0.0
@@ -312,21 +331,21 @@ class LaneChooser:
 
     def _lane_accel(self, e_c: float, ego: EgoState, obs: list[Obstacle], accel: Any) -> float:
         """The ego's IDM acceleration behind the vehicles ahead in the lane centred at ``e_c``."""
-        reach = self.half_widths + self.lat_margin
         a = accel(None, 0.0)
         for ob in obs:
-            if ob.ds > 0.0 and abs(ob.e - e_c) < reach:
+            if ob.ds > 0.0 and abs(ob.e - e_c) < self.half_widths + ob.extra_half_width + self.lat_margin:
                 a = min(a, accel(max(ob.gap, 0.0), ego.v_s - ob.v_s))
         return float(a)
 
     def _safe_to_move(self, e_c: float, ego: EgoState, obs: list[Obstacle], idm_follower: Any) -> bool:
         """Nobody beside the ego in the band it sweeps to ``e_c``; the new follower need not brake hard."""
-        reach = self.half_widths + self.lat_margin
         lo, hi = min(e_c, ego.e), max(e_c, ego.e)
         for ob in obs:
-            if not (lo - reach < ob.e < hi + reach) or abs(ob.e - ego.e) < self.half_widths:
+            hw = self.half_widths + ob.extra_half_width  # the ego's and this body's half widths
+            reach = hw + self.lat_margin
+            if not (lo - reach < ob.e < hi + reach) or abs(ob.e - ego.e) < hw:
                 continue  # outside the swept band, or in the ego's own lane (the envelope's business)
-            if abs(ob.ds) < self.half_lengths + self.params.long_margin_m:
+            if abs(ob.ds) < self.half_lengths + ob.extra_half_length + self.params.long_margin_m:
                 return False
             if ob.ds < 0.0 and abs(ob.e - e_c) < reach and idm_follower(ob, max(ob.gap, 0.0)) < -self.params.b_safe_mps2:
                 return False

@@ -118,7 +118,8 @@ def friction_map(scn: Scenario, track: Track) -> FrictionMap:
     base = [(p.s0, net.get(p.edge, DRY_MU)) for p in track.pieces]  # an internal piece: its next edge's
     stretches = _intervals(scn, track, src)
     cuts = sorted({0.0, *(s for s, _ in base), *(a for a, _, _ in stretches), *(b for _, b, _ in stretches)} - {L})
-    starts, mus = [], []
+    starts: list[float] = []
+    mus: list[float] = []
     for i, a in enumerate(cuts):
         b = cuts[i + 1] if i + 1 < len(cuts) else L
         mid = 0.5 * (a + b)

@@ -81,6 +81,8 @@ class TorcsSensors:
     (vx forward, vy left) [m/s]."""
     readings: Mapping[str, np.ndarray] = field(default_factory=dict)
     """The raw reading of every requested sensor that is not one of the fields above, by sensor name."""
+    nearby_size: tuple[tuple[float, float], ...] = ()
+    """For each row of ``nearby``, that vehicle's body (length, width) [m] as SUMO has it."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -334,6 +334,7 @@ class World:
             track_s_m=proj.s,
             nearby_velocity=nearby_v,
             readings=readings,
+            nearby_size=tuple((nb.length[i], nb.width[i]) for i, g in enumerate(f.contact.gaps) if g < NEARBY_RANGE_M),
         )
 
     def _apply_events(self) -> tuple[str, ...]:
