@@ -239,6 +239,26 @@ def safety_section(res: Results, d: Path) -> list[str]:
             _md_table(pd.DataFrame(rows)), ""]
 
 
+def vclass_section(res: Results) -> list[str]:
+    """Collisions per controller and partner class (the summary's ``collision_vclasses``, ``class:count``)."""
+    s = res.summary
+    if "collision_vclasses" not in s or s["status"].eq("failed").all():
+        return []
+    counts: dict[str, dict[str, int]] = {}
+    for ctrl, text in zip(s["controller"], s["collision_vclasses"].fillna("").astype(str), strict=True):
+        row = counts.setdefault(str(ctrl), {})
+        for item in text.split():
+            vc, _, n = item.rpartition(":")
+            row[vc] = row.get(vc, 0) + int(n)
+    classes = sorted({vc for row in counts.values() for vc in row})
+    if not classes:
+        return []
+    t = pd.DataFrame([{"controller": c, **{vc: row.get(vc, 0) for vc in classes}} for c, row in counts.items()])
+    return ["## Collisions by partner vehicle class (all scenarios)", "",
+            "Collision events per controller by the SUMO vehicle class of the other vehicle (`?`: not known).",
+            "", _md_table(t), ""]
+
+
 def write_report(dir: Path | str) -> Path:
     """Write ``DIR/by_scenario.csv``, ``DIR/report.md`` and ``DIR/plots/*.png`` from the batch's data."""
     d = Path(dir)
@@ -288,6 +308,7 @@ def write_report(dir: Path | str) -> Path:
             if p:
                 lines += [f"![{ctrl} decomposition]({p.relative_to(d).as_posix()})", ""]
     lines += safety_section(res, d)
+    lines += vclass_section(res)
     broken = batch_bound_violations(s)
     if broken:
         lines += ["## Broken scenario bounds", "", "Runs that break the `[bounds]` their scenario file states for "

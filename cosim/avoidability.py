@@ -48,6 +48,7 @@ from cosim.geometry import Track
 from cosim.session import Neighbours
 
 if TYPE_CHECKING:
+    from cosim.road import FrictionMap
     from cosim.world import Snapshot
 
 REACTION_S = 0.1
@@ -70,6 +71,8 @@ class Onset:
     gap_m: float
     v_ego: float
     v_other: float
+    a_ego: float = math.nan
+    """The ego's braking limit there [m/s^2] (road friction under it; NaN: the monitor's dry one)."""
 
 
 def stopping_margin(gap: float, v_ego: float, v_other: float, a_ego: float, a_other: float = 0.0,
@@ -126,9 +129,11 @@ class AvoidabilityMonitor:
     ``update`` once per step; ``columns`` at the end of the run.
     """
 
-    def __init__(self, track: Track, vehicle: VehicleParams, step_s: float, t_react: float = REACTION_S) -> None:
+    def __init__(self, track: Track, vehicle: VehicleParams, step_s: float, t_react: float = REACTION_S,
+                 friction: FrictionMap | None = None) -> None:
         self.track, self.vehicle, self.step_s, self.t_react = track, vehicle, step_s, t_react
         self.a_ego = min(vehicle.mu * GRAVITY, vehicle.max_brake_decel)
+        self.friction = friction  # road mu along the loop (cosim.road): the braking limit where the ego is
         self._watch: dict[str, _Watch] = {}
         self._e_ego: float | None = None
         self._v_ego = 0.0
@@ -150,6 +155,8 @@ class AvoidabilityMonitor:
         de_ego = ego_e - e_prev
         self._e_ego, self._v_ego = ego_e, ego_v_along
         half_w, half_l = 0.5 * self.vehicle.width, 0.5 * self.vehicle.length
+        a_here = self.a_ego if self.friction is None else min(
+            self.vehicle.mu * self.friction.mu_at(ego_s) * GRAVITY, self.vehicle.max_brake_decel)
         seen = set()
         for k, vid in enumerate(nb.ids):
             gap = contact.gaps[k] if k < len(contact.gaps) else math.inf
@@ -164,7 +171,7 @@ class AvoidabilityMonitor:
             if w is None:
                 w = self._watch[vid] = _Watch(now, p.e, v, False)
                 if now:
-                    w.onsets.append(Onset(time_s, "start", gap, ego_v_along, v))
+                    w.onsets.append(Onset(time_s, "start", gap, ego_v_along, v, a_here))
                 decel = 0.0
             else:
                 decel = (w.v - v) / self.step_s
@@ -172,11 +179,11 @@ class AvoidabilityMonitor:
                     side = math.copysign(1.0, w.e - e_prev)  # where the other was, seen from the ego
                     toward_other, toward_ego = de_ego * side, (w.e - p.e) * side
                     kind = "cut_in" if toward_ego >= toward_other else "ego"
-                    w.onsets, w.speeds = [Onset(time_s, kind, gap, ego_v_along, v)], []
+                    w.onsets, w.speeds = [Onset(time_s, kind, gap, ego_v_along, v, a_here)], []
                     if kind == "cut_in":
                         self.cut_ins.append(w.onsets[0])
                 elif now and decel > BRAKE_ONSET_MPS2 and not w.braking:
-                    w.onsets.append(Onset(time_s, "brake", gap, ego_v_along, v))
+                    w.onsets.append(Onset(time_s, "brake", gap, ego_v_along, v, a_here))
                 elif not now and vid not in contact.partners:
                     w.onsets, w.speeds = [], []  # left the path: a later entry is a new stay
             w.in_path, w.e, w.v, w.braking, w.ds = now, p.e, v, decel > BRAKE_ONSET_MPS2, ds
@@ -204,7 +211,8 @@ class AvoidabilityMonitor:
             if o.kind == "ego":
                 return True
             a_f = max((o.v_other - v_end) / max(time_s - o.time_s, self.step_s), 0.0)
-            if stopping_margin(o.gap_m, o.v_ego, o.v_other, self.a_ego, a_f, self.t_react) > 0.0:
+            a_e = self.a_ego if math.isnan(o.a_ego) else o.a_ego
+            if stopping_margin(o.gap_m, o.v_ego, o.v_other, a_e, a_f, self.t_react) > 0.0:
                 return True
         return False
 

@@ -124,7 +124,7 @@ def run_episode(
     ctrl = make_controller(controller, controller_context(scn, policy_path))
     world = World(scn, seed=seed, requirements=ctrl.requirements, sumo_api=sumo_api, gui=gui)
     ctrl.reset(seed)
-    avoid = AvoidabilityMonitor(world.track, world.params, scn.step_length_s)
+    avoid = AvoidabilityMonitor(world.track, world.params, scn.step_length_s, friction=world.friction)
     rows: list[dict[str, object]] = []
     status, error = "ok", ""
     n_steps = int(round(scn.duration_s / scn.step_length_s))

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 from cosim.scenario.errors import ScenarioError
 from cosim.scenario.schema import Scenario, TrafficSpec
+from cosim.vclasses import background_types, named_type, start_spacing_m
 
 if TYPE_CHECKING:
     from cosim.geometry import Track
@@ -55,7 +56,9 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
         if abs(v.lateral_offset_m) > track.lane_width / 2:
             raise ScenarioError(src, f"vehicles[{k}].lateral_offset_m",
                                 f"{v.lateral_offset_m} m leaves its {track.lane_width:.2f} m lane")
-        if abs(v.ahead_m) < vehicle_length_m and abs(lane_y - scn.ego.lateral_offset_m) < vehicle_width_m:
+        body = named_type(scn, track, k)  # its own size: a bus 10 m ahead is on top of the ego, a car not
+        if (abs(v.ahead_m) < 0.5 * (vehicle_length_m + body.length)
+                and abs(lane_y - scn.ego.lateral_offset_m) < 0.5 * (vehicle_width_m + body.width)):
             raise ScenarioError(src, f"vehicles[{k}]", f"{v.id!r} is placed on top of the ego")
     _check_traffic_fits(scn, track, src)
     from cosim.road import friction_map
@@ -96,8 +99,6 @@ def _check_traffic_fits(scn: Scenario, track: Track, src: str) -> None:
             src, "traffic", f"clear_ahead_m + clear_behind_m = {tr.clear_ahead_m + tr.clear_behind_m} m "
             f"leave no room on the {track.length:.0f} m loop"
         )
-    from cosim.vclasses import background_types, start_spacing_m
-
     least = start_spacing_m(background_types(scn, track), MIN_BACKGROUND_SPACING_M)
     for lane, m in enumerate(background_lane_counts(tr, n, track.lanes)):
         if m and free / m < least:
