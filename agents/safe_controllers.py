@@ -44,6 +44,7 @@ from agents.safety import (
     idm_acceleration,
     in_path,
     obstacles,
+    road_friction,
     rss_safe_distance,
     sensors_usable,
     steer_for_offset,
@@ -56,6 +57,7 @@ from cosim.control import Command, Controller
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
 from cosim.registry import ControllerContext, PresetError, register
+from cosim.road import FRICTION_AHEAD
 from cosim.sensors import TorcsSensors
 
 # fusion_safe's curve profile: 0.75 mu g laterally (the friction circle's 25 % reserve on it leaves 0.35 mu g of
@@ -321,9 +323,10 @@ class SafeFusionController:
     def __init__(self, name: str, policy: DDPGController, track: Track, vehicle: VehicleParams,
                  params: SafetyParams = DEFAULT_SAFETY, step_s: float = 0.1, cruise_mps: float | None = None) -> None:
         self.name, self.policy, self.track, self.vehicle, self.params = name, policy, track, vehicle, params
-        self.requirements = policy.requirements
+        self.requirements = policy.requirements.with_sensors(FRICTION_AHEAD)  # the policy's own input unchanged
         cruise = params.cruise_factor * track.max_speed_limit if cruise_mps is None else cruise_mps
         self.profile = SpeedProfile(track, vehicle.mu, cruise, params.profile)
+        self._wet_profiles: dict[float, SpeedProfile] = {}  # road mu ahead -> the curve profile on it
         self.tracking = ProfileTracking(self.profile, vehicle, bound=False)
         self._half_widths = 0.5 * (vehicle.width + OTHER_WIDTH_M)
         self._half_lengths = 0.5 * (vehicle.length + OTHER_LENGTH_M)
@@ -425,6 +428,18 @@ class SafeFusionController:
             lo = hi = mid
         return max(-1.0, min(1.0, lo)), max(-1.0, min(1.0, hi))
 
+    def _profile_on(self, mu_road: float) -> SpeedProfile:
+        """The curve speed profile as if the whole loop had the road friction ``mu_road`` (the lowest the
+        friction-ahead sensor sees, so the ego slows before a wet stretch); dry or better: the dry profile."""
+        if mu_road >= 1.0:
+            return self.profile
+        key = round(mu_road, 3)
+        got = self._wet_profiles.get(key)
+        if got is None:
+            got = self._wet_profiles[key] = SpeedProfile(self.track, self.vehicle.mu * key, self.profile.cruise_mps,
+                                                         self.params.profile)
+        return got
+
     def act(self, sensors: TorcsSensors) -> Command:
         if not sensors_usable(sensors):  # brake gently, steer straight, say why
             return Command(0.0, FALLBACK_ACCEL, {"invalid_input": 1.0, "safety_long": 1.0})
@@ -433,7 +448,8 @@ class SafeFusionController:
         ego = ego_state(sensors, tr)
         obs = obstacles(sensors, tr, ego)
         v = max(ego.v_s, 0.0)
-        point = self.profile.at(ego.s, ego.e, v)
+        mu_ahead, mu_here = road_friction(sensors)
+        point = self._profile_on(mu_ahead).at(ego.s, ego.e, v)
         v_allowed, a_curve = point.v_allowed, point.a_brake_only
         lead = self._leads(ego, obs, v_allowed)
         a_idm = min(self._idm(v, v_allowed, None, 0.0), lead.a_idm)
@@ -467,7 +483,8 @@ class SafeFusionController:
         accel = min(max(cmd.accel, accel_floor), accel_cap)
         # the friction circle: no braking beyond what the curve leaves (else the car slides out of it)
         a_lat = v * v * abs(ego.kappa) / max(1.0 - ego.kappa * ego.e, 0.1)
-        brake_floor = accel_command(-friction_circle_decel(a_lat, self.vehicle.mu), v, self.vehicle, int(sensors.gear))
+        brake_floor = accel_command(-friction_circle_decel(a_lat, self.vehicle.mu * mu_here), v, self.vehicle,
+                                    int(sensors.gear))
         accel = max(accel, brake_floor)
         lo, hi = self._steer_box(ego, obs, e_ref, lane_keep=self.params.lane_keep_margin_m < 0.5 * tr.lane_width)
         steer = min(hi, max(lo, cmd.steer))

@@ -233,6 +233,16 @@ def sensors_usable(sensors: TorcsSensors) -> bool:
                          + float(sensors.speed_x) + float(sensors.speed_y))
 
 
+def road_friction(sensors: TorcsSensors) -> tuple[float, float]:
+    """(lowest road mu ahead, road mu under the car) [-] from the friction-ahead sensor (cosim.road); (1, 1),
+    dry, when it is not measured or reads nothing finite."""
+    got = sensors.readings.get("friction_ahead")
+    mus = [float(m) for m in got] if got is not None else []
+    if not mus or not all(math.isfinite(m) for m in mus):
+        return 1.0, 1.0
+    return min(mus), mus[0]
+
+
 FALLBACK_ACCEL = -0.3
 """The command [-] a controller on this layer applies when its inputs are unusable: brake gently, steer 0."""
 

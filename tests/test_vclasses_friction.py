@@ -263,3 +263,20 @@ def test_bad_classes_and_friction_get_one_line_and_exit_2(tmp_path: Path) -> Non
         lines = p.stderr.strip().splitlines()
         assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {f}: {field}: "), (name, p.stderr)
         assert reason in lines[0], (name, lines[0])
+
+
+def test_fusion_safe_plans_for_the_wet_patch_it_senses_ahead() -> None:
+    """At 20 m/s into R = 100 m on mu 0.4 (3.9 m/s^2 of grip, 4 needed): fusion_safe reads the friction ahead,
+    slows before the patch and stays on the road; on the dry twin it keeps its speed."""
+    def run(mu: float | None) -> tuple[dict[str, object], float]:
+        road = {"friction": [{"from_s_m": 290.0, "to_s_m": 450.0, "mu": mu}]} if mu else {}
+        scn = _scn(duration_s=25.0, ego={"start_s_m": 150.0, "speed_mps": 20.0, "target_speed_mps": 20.0},
+                   traffic={"count": 0}, road=road)
+        res = run_episode(scn, "fusion_safe", seed=0)
+        t = res.trace
+        return res.summary, float(t[(t["s"] > 290.0) & (t["s"] < 450.0)]["speed"].mean())
+
+    (dry, v_dry), (wet, v_wet) = run(None), run(0.4)
+    assert wet["status"] == "ok" and wet["offroad_events"] == 0 and wet["collisions"] == 0
+    assert v_wet < v_dry - 1.0
+    assert v_wet < math.sqrt(0.4 * 9.81 * 100.0)  # below the wet curve's grip limit
