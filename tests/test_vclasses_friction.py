@@ -277,6 +277,7 @@ def test_fusion_safe_plans_for_the_wet_patch_it_senses_ahead() -> None:
         return res.summary, float(t[(t["s"] > 290.0) & (t["s"] < 450.0)]["speed"].mean())
 
     (dry, v_dry), (wet, v_wet) = run(None), run(0.4)
+    assert dry["status"] == "ok" and dry["offroad_events"] == 0
     assert wet["status"] == "ok" and wet["offroad_events"] == 0 and wet["collisions"] == 0
     assert v_wet < v_dry - 1.0
     assert v_wet < math.sqrt(0.4 * 9.81 * 100.0)  # below the wet curve's grip limit
