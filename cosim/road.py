@@ -64,7 +64,10 @@ def _net_lane_friction(net_file: str, mtime_ns: int) -> dict[str, float]:
         if el.tag == "lane":
             f = el.get("friction")
             if f is not None:
-                out[el.get("id", "")] = float(f)
+                try:
+                    out[el.get("id", "")] = float(f)
+                except ValueError:
+                    out[el.get("id", "")] = math.nan  # not a number: refused by net_edge_friction
         elif el.tag in ("edge", "junction", "connection"):
             el.clear()
     return out
@@ -80,7 +83,7 @@ def net_edge_friction(track: Track, src: str) -> dict[str, float]:
     out: dict[str, float] = {}
     for lane, mu in lanes.items():
         if not (math.isfinite(mu) and mu > 0.0):
-            raise ScenarioError(str(path), f"lane {lane} friction", f"{mu} is not a friction (> 0)")
+            raise ScenarioError(str(path), f"lane {lane} friction", f"{mu} is not a road friction (a number > 0)")
         edge = lane.rsplit("_", 1)[0]
         out[edge] = min(mu, out.get(edge, math.inf))
     return out

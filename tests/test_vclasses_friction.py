@@ -281,3 +281,18 @@ def test_fusion_safe_plans_for_the_wet_patch_it_senses_ahead() -> None:
     assert wet["status"] == "ok" and wet["offroad_events"] == 0 and wet["collisions"] == 0
     assert v_wet < v_dry - 1.0
     assert v_wet < math.sqrt(0.4 * 9.81 * 100.0)  # below the wet curve's grip limit
+
+
+@pytest.mark.parametrize("value", ["0", "-0.5", "wet"])
+def test_a_net_with_an_unusable_lane_friction_is_refused_in_one_line(tmp_path: Path, value: str) -> None:
+    track = load_track("oval", None)
+    net = tmp_path / "bad.net.xml"
+    net.write_text(Path(track.net_file).read_text().replace('<lane id="e1_0"', f'<lane id="e1_0" friction="{value}"', 1))
+    scn = tmp_path / "s.toml"
+    scn.write_text(f'track = "{net}"\nloop_edges = {list(track.edges)!r}\n'.replace("'", '"'))
+    p = subprocess.run([sys.executable, "-m", "cosim", "check", str(scn)], capture_output=True, text=True,
+                       env={**os.environ, "PYTHONPATH": str(ROOT)}, cwd=ROOT)
+    assert p.returncode == 2, p.stderr
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {net}: lane e1_0 friction: "), p.stderr
+    assert "not a road friction" in lines[0]
