@@ -16,6 +16,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from cosim.control import Requirements
@@ -296,3 +297,21 @@ def test_a_net_with_an_unusable_lane_friction_is_refused_in_one_line(tmp_path: P
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {net}: lane e1_0 friction: "), p.stderr
     assert "not a road friction" in lines[0]
+
+
+def test_the_report_breaks_collisions_down_by_class(tmp_path: Path) -> None:
+    """The paper's fusion runs into the slow truck and the bus beside it; the run's collisions name their
+    classes and sizes, and the batch report counts them per class."""
+    from analysis.report import write_report
+    from cosim.batch import make_jobs, run_batch
+
+    run_batch(make_jobs(["slow_truck_bus"], ["fusion"], [0], duration_s=20.0), tmp_path, workers=1, progress=False)
+    runs = list((tmp_path / "runs").iterdir())
+    col = pd.read_parquet(runs[0] / "collisions.parquet")
+    assert set(col["other_vclass"]) == {"truck", "bus"}
+    for vc, length in zip(col["other_vclass"], col["other_length_m"], strict=True):
+        assert length == pytest.approx(class_size(vc).length)
+    text = write_report(tmp_path).read_text()
+    section = text.split("## Collisions by partner vehicle class")[1].split("##")[0]
+    n_bus, n_truck = int((col["other_vclass"] == "bus").sum()), int((col["other_vclass"] == "truck").sum())
+    assert "| controller | bus | truck |" in section and f"| fusion | {n_bus} | {n_truck} |" in section
