@@ -11,10 +11,8 @@ Sizes are body length (bumper to bumper) and width [m]; SUMO's position of a veh
 
 from __future__ import annotations
 
-import contextlib
 import functools
-import io
-import subprocess
+import os
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -78,20 +76,15 @@ def sumo_class_sizes(vclasses: tuple[str, ...]) -> dict[str, ClassSize]:
         routes.write_text(f"<routes>\n{types}\n</routes>\n")
         cmd = [sumolib.checkBinary("sumo"), "-n", str(net), "-r", str(routes), "--no-step-log", "true",
                "--no-warnings", "true", "--duration-log.disable", "true", "--end", "1"]
-        port = sumolib.miscutils.getFreeSocketPort()
-        proc = subprocess.Popen([*cmd, "--remote-port", str(port)], stdout=subprocess.DEVNULL)
-        label = f"cosim-vclass-{port}"
+        from cosim.session import _labels, _traci_connection  # the session's TraCI start (free port, retries)
+
+        conn = _traci_connection(traci, cmd, f"cosim-vclass-{os.getpid()}-{next(_labels)}")
         try:
-            with contextlib.redirect_stdout(io.StringIO()):
-                conn = traci.connect(port, numRetries=6000, proc=proc, waitBetweenRetries=0.01, label=label)
             vt = conn.vehicletype
             out = {vc: ClassSize(vt.getLength(f"t{k}"), vt.getWidth(f"t{k}"), vt.getMinGap(f"t{k}"))
                    for k, vc in enumerate(vclasses)}
-            conn.close()
         finally:
-            if proc.poll() is None:
-                proc.kill()
-            proc.wait()
+            conn.close()
     return out
 
 
