@@ -315,3 +315,24 @@ def test_the_report_breaks_collisions_down_by_class(tmp_path: Path) -> None:
     section = text.split("## Collisions by partner vehicle class")[1].split("##")[0]
     n_bus, n_truck = int((col["other_vclass"] == "bus").sum()), int((col["other_vclass"] == "truck").sum())
     assert "| controller | bus | truck |" in section and f"| fusion | {n_bus} | {n_truck} |" in section
+
+
+def test_the_ego_has_its_class_and_its_size_in_sumo_and_in_the_contacts() -> None:
+    """An ego of class delivery, 6.5 x 2.16 m: SUMO's ego vehicle has that class and body, and the gap to a car
+    20 m ahead is 1 m shorter than the default 4.5 m ego's."""
+    def gap(ego: dict[str, object]) -> tuple[float, tuple[float, float, str]]:
+        scn = _scn(ego={"start_s_m": 30.0, "speed_mps": 5.0, **ego}, traffic={"count": 0},
+                   vehicles=[{"id": "car", "ahead_m": 20.0, "lane": 1, "speed_mps": 5.0}])
+        w = World(scn, seed=0)
+        try:
+            snap = w.reset()
+            v = w.session.ts.vehicle
+            return (snap.contact.gaps[snap.neighbours.ids.index("car")],
+                    (v.getLength("ego"), v.getWidth("ego"), v.getVehicleClass("ego")))
+        finally:
+            w.close()
+
+    g_van, body = gap({"vclass": "delivery", "vehicle": {"length": 6.5, "width": 2.16}})
+    g_car, _ = gap({})
+    assert body == (pytest.approx(6.5), pytest.approx(2.16), "delivery")
+    assert g_car - g_van == pytest.approx(0.5 * (6.5 - 4.5), abs=0.02)
