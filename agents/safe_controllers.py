@@ -30,6 +30,8 @@ from agents.fusion import FusionWeights, fuse
 from agents.inference import DDPGController  # torch-free
 from agents.safety import (
     FALLBACK_ACCEL,
+    OTHER_LENGTH_M,
+    OTHER_WIDTH_M,
     EgoState,
     LaneChoiceParams,
     LaneChooser,
@@ -44,6 +46,7 @@ from agents.safety import (
     idm_acceleration,
     in_path,
     obstacles,
+    road_friction,
     rss_safe_distance,
     sensors_usable,
     steer_for_offset,
@@ -57,6 +60,7 @@ from cosim.control import Command, Controller
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
 from cosim.registry import ControllerContext, PresetError, register
+from cosim.road import FRICTION_AHEAD
 from cosim.sensors import TorcsSensors
 from cosim.signals import SIGNAL_AHEAD
 
@@ -64,8 +68,7 @@ from cosim.signals import SIGNAL_AHEAD
 # braking at the profile's speed) and 4.5 m/s^2 planned braking; the speed-profile variants keep the defaults
 FUSION_SAFE_PROFILE = SpeedProfileParams(lat_share=0.75, a_brake_mps2=4.5)
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
-OTHER_WIDTH_M = 1.8  # body width assumed for the other vehicles [m] (SUMO's vehicles here)
-OTHER_LENGTH_M = 4.5
+# the sums of half sizes below are for a default other body; each Obstacle adds its own (agents.safety)
 
 
 @dataclass(frozen=True)
@@ -338,9 +341,11 @@ class SafeFusionController:
     def __init__(self, name: str, policy: DDPGController, track: Track, vehicle: VehicleParams,
                  params: SafetyParams = DEFAULT_SAFETY, step_s: float = 0.1, cruise_mps: float | None = None) -> None:
         self.name, self.policy, self.track, self.vehicle, self.params = name, policy, track, vehicle, params
-        self.requirements = policy.requirements.with_sensors(SIGNAL_AHEAD)
+        # the policy's own input unchanged
+        self.requirements = policy.requirements.with_sensors(SIGNAL_AHEAD, FRICTION_AHEAD)
         cruise = params.cruise_factor * track.max_speed_limit if cruise_mps is None else cruise_mps
         self.profile = SpeedProfile(track, vehicle.mu, cruise, params.profile)
+        self._wet_profiles: dict[float, SpeedProfile] = {}  # road mu ahead -> the curve profile on it
         self.tracking = ProfileTracking(self.profile, vehicle, bound=False)
         self._half_widths = 0.5 * (vehicle.width + OTHER_WIDTH_M)
         self._half_lengths = 0.5 * (vehicle.length + OTHER_LENGTH_M)
@@ -368,7 +373,7 @@ class SafeFusionController:
         p = self.params
         out = _Lead()
         for ob in obs:
-            if ob.ds <= self._half_lengths or not in_path(ob, ego, self._half_widths, p.lat_margin_m,
+            if ob.ds <= self._half_lengths + ob.extra_half_length or not in_path(ob, ego, self._half_widths, p.lat_margin_m,
                                                          p.path_horizon_s, self.lanes.e_ref):
                 continue  # beside (bodies overlapping lengthwise: braking cannot help, the lane check's) or not in the path
             v = max(ego.v_s, 0.0)
@@ -393,10 +398,10 @@ class SafeFusionController:
         if p.cut_in_decel_mps2 <= 0.0:
             return math.inf
         v = max(ego.v_s, 0.0)
-        next_lane = self._half_widths + p.lat_margin_m + self.track.lane_width
         bound = math.inf
         for ob in obs:
-            if ob.ds <= self._half_lengths or ob.v_s >= v or abs(ob.e - ego.e) > next_lane:
+            next_lane = self._half_widths + ob.extra_half_width + p.lat_margin_m + self.track.lane_width
+            if ob.ds <= self._half_lengths + ob.extra_half_length or ob.v_s >= v or abs(ob.e - ego.e) > next_lane:
                 continue  # beside or behind, faster, or beyond the next lane
             if in_path(ob, ego, self._half_widths, p.lat_margin_m, p.path_horizon_s, self.lanes.e_ref):
                 continue  # a lead: IDM and the barrier's
@@ -422,9 +427,10 @@ class SafeFusionController:
             rel = ob.v_s - ego.v_s
             near = min(abs(ob.ds), abs(ob.ds + rel * t)) if (ob.ds > 0) == (ob.ds + rel * t > 0) else 0.0
             side = ob.e - ego.e
-            if near > self._half_lengths + p.long_margin_m or abs(side) < self._half_widths:
+            hw = self._half_widths + ob.extra_half_width  # the ego's and this body's half widths
+            if near > self._half_lengths + ob.extra_half_length + p.long_margin_m or abs(side) < hw:
                 continue  # not beside the ego within the horizon, or in its lane (the envelope's business)
-            clear = self._half_widths + p.lat_margin_m
+            clear = hw + p.lat_margin_m
             if side > 0.0:
                 hi = min(hi, steer_to(ob.e + ob.v_e * t - clear))
             else:
@@ -441,6 +447,18 @@ class SafeFusionController:
             lo = hi = mid
         return max(-1.0, min(1.0, lo)), max(-1.0, min(1.0, hi))
 
+    def _profile_on(self, mu_road: float) -> SpeedProfile:
+        """The curve speed profile as if the whole loop had the road friction ``mu_road`` (the lowest the
+        friction-ahead sensor sees, so the ego slows before a wet stretch); dry or better: the dry profile."""
+        if mu_road >= 1.0:
+            return self.profile
+        key = round(mu_road, 3)
+        got = self._wet_profiles.get(key)
+        if got is None:
+            got = self._wet_profiles[key] = SpeedProfile(self.track, self.vehicle.mu * key, self.profile.cruise_mps,
+                                                         self.params.profile)
+        return got
+
     def act(self, sensors: TorcsSensors) -> Command:
         if not sensors_usable(sensors):  # brake gently, steer straight, say why
             return Command(0.0, FALLBACK_ACCEL, {"invalid_input": 1.0, "safety_long": 1.0})
@@ -449,7 +467,8 @@ class SafeFusionController:
         ego = ego_state(sensors, tr)
         obs = obstacles(sensors, tr, ego)
         v = max(ego.v_s, 0.0)
-        point = self.profile.at(ego.s, ego.e, v)
+        mu_ahead, mu_here = road_friction(sensors)
+        point = self._profile_on(mu_ahead).at(ego.s, ego.e, v)
         v_allowed, a_curve = point.v_allowed, point.a_brake_only
         lead = self._leads(ego, obs, v_allowed)
         a_idm = min(self._idm(v, v_allowed, None, 0.0), lead.a_idm)
@@ -484,7 +503,8 @@ class SafeFusionController:
         accel = min(max(cmd.accel, accel_floor), accel_cap)
         # the friction circle: no braking beyond what the curve leaves (else the car slides out of it)
         a_lat = v * v * abs(ego.kappa) / max(1.0 - ego.kappa * ego.e, 0.1)
-        brake_floor = accel_command(-friction_circle_decel(a_lat, self.vehicle.mu), v, self.vehicle, int(sensors.gear))
+        brake_floor = accel_command(-friction_circle_decel(a_lat, self.vehicle.mu * mu_here), v, self.vehicle,
+                                    int(sensors.gear))
         accel = max(accel, brake_floor)
         lo, hi = self._steer_box(ego, obs, e_ref, lane_keep=self.params.lane_keep_margin_m < 0.5 * tr.lane_width)
         steer = min(hi, max(lo, cmd.steer))

@@ -40,6 +40,7 @@ if TYPE_CHECKING:
     from cosim.collisions import Contact
     from cosim.dynamics import VehicleState
     from cosim.geometry import Projection, Track
+    from cosim.road import FrictionMap
     from cosim.session import Neighbours
 
 TRACK_ANGLES_DEG: tuple[float, ...] = (
@@ -80,11 +81,14 @@ class TorcsSensors:
     (vx forward, vy left) [m/s]."""
     readings: Mapping[str, np.ndarray] = field(default_factory=dict)
     """The raw reading of every requested sensor that is not one of the fields above, by sensor name."""
+    nearby_size: tuple[tuple[float, float], ...] = ()
+    """For each row of ``nearby``, that vehicle's body (length, width) [m] as SUMO has it."""
 
 
 @dataclass(frozen=True, slots=True)
 class Frame:
-    """What a sensor sees at one step: the ego's state, its projection on the track, the neighbours."""
+    """What a sensor sees at one step: the ego's state, its projection on the track, the neighbours, the
+    road friction along the loop (:mod:`cosim.road`; None: dry everywhere)."""
 
     time: float
     state: VehicleState
@@ -94,6 +98,8 @@ class Frame:
     contact: Contact
     signal: np.ndarray | None = None
     """The next traffic light on the ego's path (:mod:`cosim.signals`); None on a loop without signals."""
+    friction: FrictionMap | None = None
+    """The road's friction along the loop (:mod:`cosim.road`); None on a dry road of one friction."""
 
 
 @runtime_checkable

@@ -18,6 +18,7 @@ drives the ego). ``on_stage(name, seconds)``, when given, is called after every 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -31,6 +32,7 @@ from cosim.collisions import Box, Contact, EventMonitor, check_contacts
 from cosim.control import DEFAULT_REQUIREMENTS, Requirements
 from cosim.geometry import Projection, Track
 from cosim.records import constructor
+from cosim.road import friction_map
 from cosim.scenario import Scenario, check_against_track
 from cosim.sensors import (
     FOCUS,
@@ -170,6 +172,8 @@ class World:
         self.params = dynamics.VehicleParams(**cast("dict[str, Any]", scenario.ego.vehicle))
         self.model: dynamics.VehicleModel = dynamics.vehicle_model(scenario.ego.model)
         check_against_track(scenario, self.track, self.params.length, self.params.width)
+        self.friction = friction_map(scenario, self.track)
+        self._wet: dict[float, dynamics.VehicleParams] = {}  # road mu -> the ego's params on it
         self.requirements = requirements
         self.ego_by_sumo = requirements.sumo_drives
         self.on_stage = on_stage
@@ -182,7 +186,7 @@ class World:
         self._rays: tuple[RaySensor, ...] = tuple(x for x in wanted if isinstance(x, RaySensor))
         self._others: tuple[Sensor, ...] = tuple(x for x in wanted if not isinstance(x, RaySensor | FieldSensor))
         self._no_track = np.full(len(RANGE_FINDERS.angles_deg), np.nan)
-        self.monitor = EventMonitor()
+        self.monitor = EventMonitor(self.session.vclass_of)
         self.signal_plan = signal_plan(self.track)  # the loop's stop lines (TrackError when unreadable)
         self.signals = SignalMonitor(self.signal_plan, self.track, self.params.length)
         self.state: dynamics.VehicleState | None = None
@@ -215,7 +219,7 @@ class World:
 
     def _begin_episode(self, start_s: float) -> Snapshot:
         scn = self.scenario
-        self.monitor = EventMonitor()
+        self.monitor = EventMonitor(self.session.vclass_of)
         self.signals = SignalMonitor(self.signal_plan, self.track, self.params.length)
         self._pending = list(enumerate(scn.events))
         x, y, heading = self.track.pose_at(start_s, scn.ego.lateral_offset_m)
@@ -226,7 +230,7 @@ class World:
         self._progress = 0.0
         if not self.ego_by_sumo:
             # the others were inserted and move during the next step: the ego coasts through it with them
-            self.state = self.model.step(self.params, self.state, 0.0, 0.0, self.dt)
+            self.state = self.model.step(self.params_here(), self.state, 0.0, 0.0, self.dt)
             self.session.move_ego(self.state.x, self.state.y, self.state.yaw, self.state.speed)
         self.session.step()
         self._t0 = self.session.time  # episode time is 0 at the first snapshot
@@ -241,7 +245,7 @@ class World:
         steer, bad_s = _sanitise(steer)
         accel, bad_a = _sanitise(accel)
         if not self.ego_by_sumo:
-            self.state = st = self.model.step(self.params, self.state, steer, accel, self.dt)
+            self.state = st = self.model.step(self.params_here(), self.state, steer, accel, self.dt)
             clock.lap("dynamics")
             self.session.move_ego(st.x, st.y, st.yaw, st.speed)
             clock.lap("move")
@@ -251,6 +255,16 @@ class World:
         clock.lap("events")
         self.snapshot = self._observe(steer, accel, bad_s or bad_a, fired, clock)
         return self.snapshot
+
+    def params_here(self) -> dynamics.VehicleParams:
+        """The ego's parameters on the road under its centre: tyre mu x the road's mu there (cosim.road)."""
+        mu = self.friction.mu_at(self._s_prev)
+        if mu == 1.0:
+            return self.params  # dry road: the very parameters (the compiled step caches their packing)
+        got = self._wet.get(mu)
+        if got is None:
+            got = self._wet[mu] = dataclasses.replace(self.params, mu=self.params.mu * mu)
+        return got
 
     def close(self) -> None:
         """Close open events and SUMO."""
@@ -272,7 +286,8 @@ class World:
         clock.lap("contacts")
         t = self.session.time - self._t0
         signal, ran_red = self.signals.observe(proj.s, proj.e, self.session.traffic_light)
-        frame = _new_frame(t, st, proj, self.track, nb, contact, signal if self.signal_plan.stops else None)
+        frame = _new_frame(t, st, proj, self.track, nb, contact, signal if self.signal_plan.stops else None,
+                           self.friction)
         rays = {r.name: r.measure(frame) for r in self._rays}
         clock.lap("rays")
         opponents = OPPONENTS.measure(frame)
@@ -280,7 +295,7 @@ class World:
         sensors = self._sensors(frame, rays, opponents, invalid)
         clock.lap("sensors")
         sumo_partners = self.session.sumo_collisions() if contact.partners else []
-        new_col, new_off = self.monitor.update(t, contact, sumo_partners, sensors.track_pos)
+        new_col, new_off = self.monitor.update(t, contact, sumo_partners, sensors.track_pos, nb)
         clock.lap("monitor")
         snap = _new_snapshot(
             time=t, ego=st, proj=proj, sensors=sensors, neighbours=nb, contact=contact, new_collision=new_col,
@@ -327,6 +342,7 @@ class World:
             track_s_m=proj.s,
             nearby_velocity=nearby_v,
             readings=readings,
+            nearby_size=tuple((nb.length[i], nb.width[i]) for i, g in enumerate(f.contact.gaps) if g < NEARBY_RANGE_M),
         )
 
     def _apply_events(self) -> tuple[str, ...]:
