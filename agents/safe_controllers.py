@@ -53,7 +53,7 @@ from cosim.checks import check_numbers
 from cosim.control import Command, Controller
 from cosim.dynamics import VehicleParams
 from cosim.geometry import Track
-from cosim.registry import ControllerContext, PresetError, register
+from cosim.registry import ControllerContext, PresetError, check_new_name, register
 from cosim.sensors import TorcsSensors
 
 # fusion_safe's curve profile: 0.75 mu g laterally (the friction circle's 25 % reserve on it leaves 0.35 mu g of
@@ -205,11 +205,19 @@ def preset_files() -> list[Path]:
     return out
 
 
+_PRESET_NAMES: set[str] = set()  # names registered by presets (a later preset file may replace one)
+
+
 def register_presets() -> list[str]:
-    """Register one ``fusion_safe`` controller per preset file; returns their names (idempotent)."""
+    """Register one ``fusion_safe`` controller per preset file; returns their names (idempotent). A preset
+    cannot take a built-in's name (``fusion``) nor a name that is not a file name (PresetError)."""
     names = []
     for path in preset_files():
         name, desc, params = load_preset(path)
+        why = check_new_name(name, _PRESET_NAMES)
+        if why is not None:
+            raise PresetError(f"{path}: name: {why}")
+        _PRESET_NAMES.add(name)
 
         def factory(ctx: ControllerContext, _n: str = name, _p: SafetyParams = params) -> Controller:
             return make_safe_fusion(ctx, _p, _n)

@@ -199,10 +199,21 @@ def _track_error_context(args: argparse.Namespace, exc: BaseException) -> str:
     return ""
 
 
+def _allow_command_line_controllers(args: argparse.Namespace) -> None:
+    """Only the ``module:factory`` strings of this command line (--controller, --controllers) may import
+    code; a name read from a suite, a scenario or any other data file never does (:mod:`cosim.registry`)."""
+    from cosim.registry import restrict_imports
+
+    given = [getattr(args, "controller", None) or ""]
+    given += str(getattr(args, "controllers", None) or "").split(",")
+    restrict_imports(n.strip() for n in given if ":" in n)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args: argparse.Namespace | None = None
     try:
         args = build_parser(argv).parse_args(argv)  # building it registers the presets, which may be wrong
+        _allow_command_line_controllers(args)
         return int(args.func(args))
     except _bad_input_types() as exc:
         from cosim.tracks import TrackError

@@ -7,7 +7,11 @@ A controller name resolves, in this order, to
 2. an entry point of the group ``cosim.controllers`` of an installed package
    (``[project.entry-points."cosim.controllers"] my_filter = "my_pkg.filters:make"``);
 3. a ``package.module:factory`` string (``factory`` may be dotted, e.g. ``Class.build``); the current folder
-   is searched too when the module is not found on the path.
+   is searched too when the module is not found on the path. Such a string imports code, so it is a choice
+   of the user's own: a command-line argument (``--controller``/``--controllers``) or a Python call, never a
+   data file. Names read from suites, scenario ``[bounds.NAME]`` keys or anything else read from TOML are
+   checked with :func:`check_data_name` (a registered name, a preset or an entry point only), and the command
+   line turns on :func:`restrict_imports`, after which only the strings it allowed import anything.
 
 Every factory takes a :class:`ControllerContext` (what the world knows: the track, its speed limit, the
 step, the scenario's cruise speed) and returns an object following :class:`cosim.control.Controller`.
@@ -19,9 +23,10 @@ from __future__ import annotations
 
 import importlib
 import os
+import re
 import runpy
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from importlib.metadata import EntryPoint, entry_points
 from pathlib import Path
@@ -64,6 +69,20 @@ class ControllerContext:
 
 Factory = Callable[[ControllerContext], Controller]
 _REGISTRY: dict[str, tuple[Factory, str]] = {}
+NAME_RULE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,99}")
+"""A name a user gives a new controller (a preset, ``cosim tune --name``): it names files and folders."""
+
+
+def check_new_name(name: str, replaceable: Iterable[str] = ()) -> str | None:
+    """Why ``name`` cannot name a new controller (a preset), or None: it must match :data:`NAME_RULE` and
+    must not be a controller registered already, unless it is one of ``replaceable`` (the presets): the
+    built-ins (``fusion``, ``sumo``, ...) cannot be shadowed."""
+    if not NAME_RULE.fullmatch(name):
+        return (f"{name[:80]!r} is not a controller name (1-100 of letters, digits, '_', '.', '-'; first a letter "
+                "or digit; no '/' or '..')")
+    if name in _REGISTRY and name not in set(replaceable):
+        return f"{name!r} is a built-in controller; a preset cannot replace it (choose another name)"
+    return None
 
 
 class UnknownController(KeyError):
@@ -84,9 +103,13 @@ class ControllerSource:
 
     module: str
     path: str
+    spec: str = ""
+    """The command line's ``module:factory`` string this source makes resolvable (allowed in the worker)."""
 
     def load(self) -> None:
         """Import the module (or run the script) in this process, once."""
+        if self.spec and _ALLOWED_SPECS is not None:
+            _ALLOWED_SPECS.add(self.spec)
         if not self.module:
             if self.path not in _RUN_SCRIPTS:
                 runpy.run_path(self.path, run_name="__cosim_controllers__")
@@ -98,6 +121,32 @@ class ControllerSource:
 
 
 _RUN_SCRIPTS: set[str] = set()
+_ALLOWED_SPECS: set[str] | None = None  # None: any module:factory imports (the Python API); else only these
+DATA_NAME_RULE = ("a data file may name only a registered controller, a preset or an installed entry point; "
+                  "package.module:factory imports code and is a command-line choice (--controller)")
+
+
+def restrict_imports(allowed: Iterable[str] = ()) -> None:
+    """From now on, only the ``module:factory`` strings in ``allowed`` (and those added by later calls, or
+    by a job's :class:`ControllerSource`) import code; the command line calls it with its own arguments."""
+    global _ALLOWED_SPECS
+    if _ALLOWED_SPECS is None:
+        _ALLOWED_SPECS = set()
+    _ALLOWED_SPECS.update(allowed)
+
+
+def is_data_name(name: str) -> bool:
+    """True when a data file may name ``name``: a registered controller or preset, or an entry point."""
+    plugins.load()
+    return name in _REGISTRY or name in _entry_points()
+
+
+def check_data_name(name: str) -> None:
+    """UnknownController unless ``name`` is one a data file may name (:func:`is_data_name`); imports nothing."""
+    if not is_data_name(name):
+        kind = "imports code" if ":" in name else "is not a registered controller, preset or entry point"
+        raise UnknownController(f"controller {name!r} {kind}: {DATA_NAME_RULE}; known: "
+                                f"{', '.join(controller_names())}")
 
 
 def register(name: str, description: str) -> Callable[[Factory], Factory]:
@@ -139,6 +188,8 @@ def resolve(name: str) -> Factory:
         factory: Factory = eps[name].load()
         return factory
     if ":" in name:
+        if _ALLOWED_SPECS is not None and name not in _ALLOWED_SPECS:
+            raise UnknownController(f"controller {name!r} was not given on the command line: {DATA_NAME_RULE}")
         return _import_factory(name)
     hint = "" if len(_REGISTRY) > 1 else (" (no controller plugin is installed: `pip install -e .` registers "
                                           "the built-ins through the cosim.plugins entry point)")
@@ -162,24 +213,25 @@ def controller_source(name: str) -> ControllerSource | None:
     (names registered by this package or by a plugin, which every process loads; entry points) or the name
     is unknown."""
     plugins.load()
+    spec = ""
     if name in _REGISTRY:
         module = _REGISTRY[name][0].__module__
     elif name in _entry_points():
         return None
     elif ":" in name:
-        module = name.partition(":")[0]
+        module, spec = name.partition(":")[0], name
     else:
         return None
     if module.partition(".")[0] in {"cosim", *(m.partition(".")[0] for m in plugins.load())}:
-        return None
+        return ControllerSource(module, "", spec) if spec else None
     mod = sys.modules.get(module)
     file = getattr(mod, "__file__", None)
     if not file:
-        return ControllerSource(module, "")
+        return ControllerSource(module, "", spec)
     if module == "__main__":
-        return ControllerSource("", str(Path(file).resolve()))
+        return ControllerSource("", str(Path(file).resolve()), spec)
     depth = module.count(".") + (2 if Path(file).name == "__init__.py" else 1)
-    return ControllerSource(module, str(Path(file).resolve().parents[depth - 1]))
+    return ControllerSource(module, str(Path(file).resolve().parents[depth - 1]), spec)
 
 
 def _import_factory(spec: str) -> Factory:
@@ -227,4 +279,5 @@ def _sumo(ctx: ControllerContext) -> Controller:
 
 
 __all__ = ["ControllerContext", "ControllerSource", "Factory", "PresetError", "SumoDriver", "UnknownController",
-           "controller_names", "controller_source", "describe", "make_controller", "register", "resolve"]
+           "check_data_name", "check_new_name", "controller_names", "controller_source", "describe", "is_data_name",
+           "make_controller", "register", "resolve", "restrict_imports"]

@@ -21,6 +21,7 @@ controller, an unknown key or a wrong type raise :class:`SuiteError`, one line "
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -59,6 +60,15 @@ class Suite:
 
 MAX_SEEDS = 10_000  # seeds in one batch: beyond that a sweep is a mistake (each run takes seconds to minutes)
 MAX_SEED = 2**31 - 1  # SUMO's --seed is a C int
+MAX_SWEEP_POINTS = 10_000  # grid points of one suite's [sweep] (the product of its lists' lengths)
+MAX_RUNS = 100_000  # runs of one batch (scenarios x grid points x controllers x seeds), counted before expanding
+SWEEP_KEY = re.compile(r"[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)+")  # a field path: no '=', ',', '@' or spaces
+
+
+def check_run_count(n_runs: int, *, source: str, field: str) -> None:
+    """SuiteError when a batch would have more than :data:`MAX_RUNS` runs (counted, never expanded)."""
+    if n_runs > MAX_RUNS:
+        raise SuiteError(source, field, f"{n_runs} runs, more than {MAX_RUNS}; split the batch")
 
 
 def parse_seeds(spec: str | int | Sequence[int], *, source: str = "--seeds", field: str = "seeds") -> list[int]:
@@ -123,14 +133,28 @@ def parse_names(spec: str, *, source: str = "--controllers", field: str = "contr
     return list(dict.fromkeys(names))
 
 
-def check_controllers(names: Iterable[str], *, source: str, field: str = "controllers") -> None:
+def check_controllers(names: Iterable[str], *, source: str, field: str = "controllers", data: bool = False) -> None:
+    """Every name must resolve; ``data``: the names were read from a file, which may name only registered
+    controllers, presets and entry points (nothing is imported: see :func:`cosim.registry.check_data_name`)."""
     from cosim.registry import UnknownController, resolve
 
     for i, name in enumerate(names):
+        if data:
+            _check_data_controller(name, source, f"{field}[{i}]")
+            continue
         try:
             resolve(name)  # a registered name, an entry point or package.module:factory
         except UnknownController as exc:
             raise SuiteError(source, f"{field}[{i}]", str(exc)) from None
+
+
+def _check_data_controller(name: str, source: str, field: str) -> None:
+    from cosim.registry import UnknownController, check_data_name
+
+    try:
+        check_data_name(name)
+    except UnknownController as exc:
+        raise SuiteError(source, field, str(exc)) from None
 
 
 def check_scenarios(names: Iterable[str], *, source: str, field: str = "scenarios") -> None:
@@ -215,11 +239,11 @@ def load_suite(name_or_path: str | Path, *, check_names: bool = True) -> Suite:
         str((path.parent / s).resolve()) if s.endswith(".toml") and not Path(s).is_absolute() else s
         for s in scenarios
     ]
+    check_controllers(controllers, source=src, data=True)  # always: a data file never chooses code
     sweep = _sweep(data.get("sweep"), src)
     if sweep:
-        scenarios = expand_sweep(scenarios, sweep)
+        scenarios = expand_sweep(scenarios, sweep, source=src, n_seeds=len(seeds) * len(controllers))
     if check_names:
-        check_controllers(controllers, source=src)
         check_scenarios(scenarios, source=src)
     return Suite(path.stem, tuple(scenarios), tuple(controllers), tuple(seeds), dur, desc, src, sweep)
 
@@ -231,6 +255,9 @@ def _sweep(spec: object, src: str) -> tuple[tuple[str, tuple[float | int, ...]],
         raise SuiteError(src, "sweep", f"expected a table of field path = [values] (got {spec!r})")
     out = []
     for key, vals in spec.items():
+        if not SWEEP_KEY.fullmatch(str(key)):
+            raise SuiteError(src, f"sweep.{key}", "a sweep key is one field path like vehicles.ID.speed_mps "
+                             "(letters, digits, '_', '-' and dots; no '=', ',', '@' or spaces)")
         if not isinstance(vals, list) or not vals or not all(
                 isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in vals):
             raise SuiteError(src, f"sweep.{key}", f"expected a non-empty list of numbers (got {vals!r})")
@@ -238,12 +265,21 @@ def _sweep(spec: object, src: str) -> tuple[tuple[str, tuple[float | int, ...]],
     return tuple(out)
 
 
-def expand_sweep(scenarios: Sequence[str], sweep: Sequence[tuple[str, Sequence[float | int]]]) -> list[str]:
-    """One scenario reference per scenario and grid point (the cartesian product of the swept keys)."""
+def expand_sweep(scenarios: Sequence[str], sweep: Sequence[tuple[str, Sequence[float | int]]], *,
+                 source: str = "(sweep)", n_seeds: int = 1) -> list[str]:
+    """One scenario reference per scenario and grid point (the cartesian product of the swept keys).
+
+    The grid is counted before it is expanded: more than :data:`MAX_SWEEP_POINTS` points, or more than
+    :data:`MAX_RUNS` runs with ``n_seeds`` runs per point (controllers x seeds), raise SuiteError."""
     import itertools
 
     from cosim.variation import variant_ref
 
+    points = math.prod(len(v) for _, v in sweep)
+    if points > MAX_SWEEP_POINTS:
+        raise SuiteError(source, "sweep", f"{points} grid points, more than {MAX_SWEEP_POINTS}; sweep fewer "
+                         "values or split the sweep into suites")
+    check_run_count(len(scenarios) * points * max(n_seeds, 1), source=source, field="sweep")
     keys = [k for k, _ in sweep]
     return [variant_ref(s, dict(zip(keys, point, strict=True)))
             for s in scenarios for point in itertools.product(*(v for _, v in sweep))]
@@ -257,12 +293,12 @@ def folder_suite(folder: Path, *, check_names: bool = True) -> Suite:
     seeds: list[int] = []
     for f in files:
         scn = load_scenario(f)
+        for c in scn.bounds:  # the bounds' keys choose the controllers: data, so never code
+            _check_data_controller(c, str(f), f"bounds.{c}")
         controllers += [c for c in scn.bounds if c not in controllers]
         seeds += [scn.seed] if scn.seed not in seeds else []
     if not controllers:
         raise SuiteError(folder, "controllers", "no scenario in the folder names a controller in [bounds.NAME]; "
                          "give --controllers")
-    if check_names:
-        check_controllers(controllers, source=str(folder))
     return Suite(folder.name, tuple(str(f) for f in files), tuple(controllers), tuple(sorted(seeds)),
                  source=str(folder))

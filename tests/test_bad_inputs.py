@@ -342,3 +342,121 @@ def test_a_bad_user_preset_is_one_line_naming_the_file_and_field(tmp_path: Path)
     assert proc.stderr.startswith(f"cosim: error: {preset}: params:"), proc.stderr
     assert "off_axis_policy_steer" in proc.stderr and "Traceback" not in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1 and not (tmp_path / "out").exists()
+
+
+# ------------------------------------------------------------------------------- third round (issue 25)
+# Each case runs in a folder of its own (the current folder of the CLI), laid out from its files; ``{d}`` in
+# an argument is that folder. Every case must end in one line "cosim: error: ...", exit status 2, leave
+# ``{d}/out`` empty and never run the folder's helper.py (which writes PWNED when imported or called).
+HELPER = ('from pathlib import Path\nPath("PWNED").write_text("imported")\n'
+          'def make(ctx):\n    Path("PWNED").write_text("called")\n'
+          '    from cosim.registry import SumoDriver\n    return SumoDriver()\n'
+          'def interact(*a):\n    Path("PWNED").write_text("called")\n')
+OVAL = str(ROOT / "sumo_scenarios" / "scenarios" / "oval_empty.toml")
+
+
+def _suite(controllers: str, extra: str = "", scenarios: str = f'["{OVAL}"]') -> str:
+    return f'scenarios = {scenarios}\ncontrollers = {controllers}\nseeds = [0]\nduration_s = 1.0\n{extra}'
+
+
+def _found(key: str) -> str:
+    return (f'track = "oval"\nduration_s = 1.0\nseed = 0\n[traffic]\ncount = 0\n[bounds."{key}"]\n'
+            'max_collisions = 0\n')
+
+
+# (id, class, files, arguments, words of the one-line error)
+WorkspaceCase = tuple[str, str, dict[str, str], tuple[str, ...], tuple[str, ...]]
+SECURITY_CASES: list[WorkspaceCase] = [
+    ("suite_module_factory", "security", {"helper.py": HELPER, "s.toml": _suite('["helper:make"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("s.toml", "controllers[0]", "'helper:make'", "imports code")),
+    ("suite_code_interact", "security", {"helper.py": HELPER, "s.toml": _suite('["code:interact"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("s.toml", "controllers[0]", "'code:interact'", "command-line")),
+    ("suite_second_controller", "security",
+     {"helper.py": HELPER, "s.toml": _suite('["tracking", "helper:interact"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("controllers[1]", "'helper:interact'")),
+    ("suite_overridden_still_data", "security", {"helper.py": HELPER, "s.toml": _suite('["helper:make"]')},
+     ("batch", "s.toml", "--controllers", "tracking", "--out", "{d}/out"), ("s.toml", "controllers[0]")),
+    ("suite_stdlib_factory", "security", {"s.toml": _suite('["os:getcwd"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("'os:getcwd'", "imports code")),
+    ("found_bounds_key", "security", {"helper.py": HELPER, "found/a.toml": _found("helper:make")},
+     ("batch", "found", "--out", "{d}/out"), ("a.toml", "bounds.helper:make", "imports code")),
+    ("found_bounds_key_second_file", "security",
+     {"helper.py": HELPER, "found/a.toml": _found("tracking"), "found/b.toml": _found("helper:interact")},
+     ("batch", "found", "--out", "{d}/out"), ("b.toml", "bounds.helper:interact")),
+    ("tune_suite_module_factory", "security", {"helper.py": HELPER, "s.toml": _suite('["helper:make"]')},
+     ("tune", "s.toml", "--trials", "1", "--out", "{d}/out"), ("s.toml", "controllers[0]", "imports code")),
+    ("tune_validate_module_factory", "security",
+     {"helper.py": HELPER, "s.toml": _suite('["tracking"]'), "v.toml": _suite('["helper:make"]')},
+     ("tune", "s.toml", "--validate", "v.toml", "--trials", "1", "--out", "{d}/out"), ("v.toml", "controllers[0]")),
+    ("suite_sweep_with_module_factory", "security",
+     {"helper.py": HELPER, "s.toml": _suite('["helper:make"]', '[sweep]\n"ego.speed_mps" = [1, 2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("controllers[0]", "imports code")),
+]
+WORKSPACE_CASES: list[WorkspaceCase] = [*SECURITY_CASES]
+
+
+def _lay_out(folder: Path, files: dict[str, str]) -> None:
+    for rel, text in files.items():
+        path = folder / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+
+
+def _cli_in(folder: Path, *args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "cosim.cli", *args], capture_output=True, text=True,
+                          cwd=folder, timeout=600, check=False, stdin=subprocess.DEVNULL)
+
+
+@pytest.fixture(scope="module")
+def workspace_results(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[subprocess.CompletedProcess[str], Path]]:
+    """Every workspace case through the CLI once (concurrently): id -> (process result, its folder)."""
+    tmp = tmp_path_factory.mktemp("workspace")
+    jobs = {}
+    for key, _cls, files, args, _words in WORKSPACE_CASES:
+        folder = tmp / key
+        folder.mkdir()
+        _lay_out(folder, files)
+        jobs[key] = (folder, tuple(a.replace("{d}", str(folder)) for a in args))
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        futures = {k: pool.submit(_cli_in, folder, *args) for k, (folder, args) in jobs.items()}
+        return {k: (f.result(), jobs[k][0]) for k, f in futures.items()}
+
+
+@pytest.mark.parametrize(("key", "cls", "files", "args", "words"), WORKSPACE_CASES,
+                         ids=[f"{c[1]}-{c[0]}" for c in WORKSPACE_CASES])
+def test_workspace_case_is_one_clear_line(workspace_results: dict, key: str, cls: str, files: dict, args: tuple,
+                                          words: tuple[str, ...]) -> None:
+    res, folder = workspace_results[key]
+    _assert_one_line_error(res, words)
+    assert not (folder / "PWNED").exists(), f"a data file ran code: {(folder / 'PWNED').read_text()}"
+    _assert_nothing_written(folder / "out")
+
+
+def test_module_factory_stays_a_command_line_choice(tmp_path: Path) -> None:
+    """What the user types still imports their code: `run --controller helper:make` and `batch --controllers`."""
+    (tmp_path / "helper.py").write_text(HELPER)
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", "helper:make", "--duration", "1")
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "PWNED").read_text() == "called"
+    (tmp_path / "PWNED").unlink()
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "helper:make", "--out", str(tmp_path / "b"),
+                  "--duration", "1", "--workers", "1", "--no-report", "--no-progress")
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "PWNED").read_text() == "called"
+
+
+def test_restricted_registry_imports_nothing_it_was_not_given(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """After restrict_imports (what the CLI does), a module:factory string not given imports nothing."""
+    from cosim import registry
+
+    (tmp_path / "helper_r3.py").write_text(HELPER)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(registry, "_ALLOWED_SPECS", set())
+    with pytest.raises(registry.UnknownController, match="not given on the command line"):
+        registry.resolve("helper_r3:make")
+    with pytest.raises(registry.UnknownController, match="imports code"):
+        registry.check_data_name("helper_r3:make")
+    assert "helper_r3" not in sys.modules and not (tmp_path / "PWNED").exists()
+    src = registry.ControllerSource("helper_r3", str(tmp_path), "helper_r3:make")  # a command-line job carries it
+    src.load()
+    assert registry.resolve("helper_r3:make") is not None and (tmp_path / "PWNED").exists()

@@ -26,10 +26,11 @@ def make_jobs(
     CheckpointError for a policy the controllers cannot load.
     """
     from cosim.scenario import load_scenario
-    from cosim.suites import check_controllers
+    from cosim.suites import check_controllers, check_run_count
     from cosim.tracks import load_track
 
     scenarios, controllers, seeds = list(scenarios), list(controllers), list(seeds)
+    check_run_count(len(scenarios) * len(controllers) * len(seeds), source="(batch)", field="runs")
     idents: dict[str, dict[str, Any]] = {}
     if validate:
         check_controllers(controllers, source="--controllers")
