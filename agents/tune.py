@@ -35,13 +35,14 @@ from agents.safe_controllers import (
     params_to_toml,
     register_presets,
 )
-from cosim import plugins
+from cosim import cliargs, plugins
 from cosim.batch import Job, make_jobs, run_batch
 from cosim.io import write_atomic
 from cosim.runner import write_parquet_atomic
 from cosim.suites import load_suite, parse_seeds
 
 STUDY_NAME = "fusion_safe"
+MAX_TRIALS = 10_000  # trials of one study (each a batch of the training suite)
 COST_WEIGHTS = {"collisions": 100.0, "offroad_events": 50.0, "impact_speed_mps": 5.0, "speed_mean_mps": -1.0}
 
 # the search space: name -> (low, high); the three fusion weights are sampled as raw shares and normalised
@@ -226,20 +227,27 @@ def write_report(out: Path, train: str, validate: str | None, preset: Path, name
     return path
 
 
+def check_preset_name(name: str) -> None:
+    """``--name`` names the preset file and its controller: a plain file name that no built-in has."""
+    from agents.safe_controllers import _PRESET_NAMES
+    from cosim.registry import PresetError, check_new_name
+
+    why = check_new_name(name, _PRESET_NAMES)
+    if why is not None or name.startswith("tune_trial_"):
+        raise PresetError(f"--name: name: {why or 'tune_trial_N names the study trials; choose another name'}")
+
+
 def cmd_tune(args: argparse.Namespace) -> int:
     from cosim.runner import check_writable
+    from cosim.studies import check_study_folder
 
+    check_preset_name(args.name)
     load_suite(args.suite)
     if args.validate:
         load_suite(args.validate)
-    if not args.trials >= 1:
-        print(f"cosim: error: --trials: must be >= 1, got {args.trials}", file=sys.stderr)
-        return 2
     out = Path(args.out)
+    check_study_folder(out, out / "study.db", resume=args.resume, own=STUDY_NAME)
     check_writable(out)
-    if (out / "study.db").exists() and not args.resume:
-        print(f"cosim: error: {out}: holds a study already (pass --resume to continue it)", file=sys.stderr)
-        return 2
     seeds = parse_seeds(args.seeds) if args.seeds else None
     tune(args.suite, args.validate, args.trials, out, seeds=seeds, workers=args.workers, name=args.name,
          duration_s=args.duration, sampler_seed=args.sampler_seed, evaluate=not args.no_eval,
@@ -252,13 +260,14 @@ def add_tune_command(sub: argparse._SubParsersAction) -> None:
                        description=__doc__.splitlines()[0])
     p.add_argument("suite", help="training suite")
     p.add_argument("--validate", default=None, help="validation suite (never seen by tuning)")
-    p.add_argument("--trials", type=int, default=20, help="finished trials to reach (default 20)")
+    p.add_argument("--trials", type=cliargs.count(MAX_TRIALS), default=20,
+                   help=f"finished trials to reach, 1-{MAX_TRIALS} (default 20)")
     p.add_argument("--out", type=Path, required=True, help="study folder (study.db, trials/, the preset, report.md)")
     p.add_argument("--seeds", default=None, help="seeds per scenario (default: the suite's)")
-    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--workers", type=cliargs.threads, default=1, help="worker processes, 1-256")
     p.add_argument("--name", default="fusion_safe_tuned", help="the preset's (controller's) name")
-    p.add_argument("--duration", type=float, default=None, help="override every scenario's duration [s]")
-    p.add_argument("--sampler-seed", type=int, default=0)
+    p.add_argument("--duration", type=cliargs.duration, default=None, help="override every scenario's duration [s]")
+    p.add_argument("--sampler-seed", type=cliargs.seed, default=0, help="the TPE sampler's seed")
     p.add_argument("--resume", action="store_true", help="continue the study in --out")
     p.add_argument("--no-eval", action="store_true", help="write the preset only (no comparison runs)")
     p.add_argument("--no-progress", action="store_true")

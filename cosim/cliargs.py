@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Callable
 from typing import NoReturn
 
 MAX_SEED = 2**31 - 1  # SUMO's --seed is a C int
@@ -78,6 +79,15 @@ def positive_int(text: str) -> int:
 def nonneg_int(text: str) -> int:
     """An integer >= 0."""
     return int(_bounded(text, int, 0))
+
+
+def count(most: int) -> Callable[[str], int]:
+    """An argument type: an integer in [1, ``most``] (a budget, a number of trials)."""
+    def parse(text: str) -> int:
+        return int(_bounded(text, int, 1, most))
+
+    parse.__name__ = "count"
+    return parse
 
 
 def seed(text: str) -> int:

@@ -35,14 +35,18 @@ from typing import Any
 
 import pandas as pd
 
+from cosim import cliargs
+from cosim.batch.job import slug
 from cosim.io import atomic_path, write_atomic
 from cosim.scenario import ScenarioError
+from cosim.studies import check_study_folder
 from cosim.variation import Distribution, Value
 
 OBJECTIVES = ("collision", "min_ttc", "min_gap", "max_lat_dev", "offroad")
 SAMPLERS = ("tpe", "cmaes", "random")
 DEFAULT_THRESHOLDS = {"min_ttc": 1.0, "min_gap": 0.5}  # [s], [m]; max_lat_dev/offroad: the half road width
 STUDY_FILE = "study.db"
+MAX_BUDGET = 100_000  # runs of one search (each a SUMO episode of seconds to minutes)
 
 
 @dataclass(frozen=True)
@@ -149,6 +153,8 @@ class _Search:
             raise ScenarioError("--sampler", "sampler", f"unknown {cfg.sampler!r}; known: {', '.join(SAMPLERS)}")
         if cfg.budget < 1:
             raise ScenarioError("--budget", "budget", f"needs at least 1 run (got {cfg.budget})")
+        if cfg.threshold is not None and not (math.isfinite(cfg.threshold) and cfg.threshold > 0):
+            raise ScenarioError("--threshold", "threshold", f"must be a finite number > 0 (got {cfg.threshold!r})")
         check_controllers([cfg.controller], source="--controller", field="controller")
         self.cfg = cfg
         self.path = path = resolve_scenario_path(cfg.scenario)
@@ -163,14 +169,14 @@ class _Search:
         self.seed = nominal.seed if cfg.seed is None else cfg.seed
         self.out = out = Path(cfg.out)
         db = out / STUDY_FILE
-        if db.exists() and not cfg.resume:
-            raise ScenarioError(out, "--out", f"holds a search already ({db}); give --resume to continue it")
+        study_name = f"{nominal.name}__{cfg.controller}__{cfg.objective}"
+        check_study_folder(out, db, resume=cfg.resume, own=study_name)
         check_writable(out)
         for sub in ("trials", "found"):
             (out / sub).mkdir(exist_ok=True)
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         self.study = study = optuna.create_study(
-            study_name=f"{nominal.name}__{cfg.controller}__{cfg.objective}", storage=study_storage(db),
+            study_name=study_name, storage=study_storage(db),
             direction="maximize", sampler=_sampler(cfg.sampler, self.seed), load_if_exists=True,
         )
         study.set_user_attr("scenario", str(path))
@@ -249,7 +255,7 @@ class _Search:
         import tomli_w
 
         cfg = self.cfg
-        found = self.out / "found" / f"{self.nominal.name}_t{number:05d}_{cfg.controller}.toml"
+        found = self.out / "found" / f"{self.nominal.name}_t{number:05d}_{slug(cfg.controller)}.toml"
         text = self.trial_file(number).read_text()
         bounds = tomli_w.dumps({"bounds": {cfg.controller: _bounds_broken(cfg.objective, self.threshold)}})
         write_atomic(found, f"# found by cosim search ({cfg.sampler}, objective {cfg.objective}): {cfg.controller} "
@@ -391,16 +397,18 @@ def add_search_command(sub: argparse._SubParsersAction) -> None:
                        description=__doc__.splitlines()[0] if __doc__ else None)
     p.add_argument("scenario", help="scenario with distributions (name or .toml path)")
     p.add_argument("--controller", required=True)
-    p.add_argument("--budget", type=int, required=True, help="number of runs (trials)")
+    p.add_argument("--budget", type=cliargs.count(MAX_BUDGET), required=True,
+                   help=f"number of runs (trials), 1-{MAX_BUDGET}")
     p.add_argument("--out", type=Path, required=True, help="output folder (study.db, trials/, found/, runs/)")
     p.add_argument("--sampler", choices=SAMPLERS, default="tpe", help="tpe, cmaes, or random (the baseline)")
     p.add_argument("--objective", choices=OBJECTIVES, default="collision")
-    p.add_argument("--threshold", type=float, default=None, help="failure threshold of min_ttc [s], min_gap "
+    p.add_argument("--threshold", type=cliargs.positive_float, default=None, help="failure threshold of min_ttc [s], min_gap "
                    "[m], max_lat_dev/offroad [m] (defaults 1.0 s, 0.5 m, half the road width)")
-    p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--round-size", type=int, default=None, help="trials per batch round (default 4 x workers)")
-    p.add_argument("--seed", type=int, default=None, help="SUMO seed of every trial and the sampler's seed")
-    p.add_argument("--duration", type=float, default=None, help="override the scenario's duration [s]")
+    p.add_argument("--workers", type=cliargs.threads, default=1, help="worker processes, 1-256")
+    p.add_argument("--round-size", type=cliargs.count(MAX_BUDGET), default=None,
+                   help="trials per batch round (default 4 x workers)")
+    p.add_argument("--seed", type=cliargs.seed, default=None, help="SUMO seed of every trial and the sampler's seed")
+    p.add_argument("--duration", type=cliargs.duration, default=None, help="override the scenario's duration [s]")
     p.add_argument("--policy", default=None, help="DDPG checkpoint for fusion/ddpg")
     p.add_argument("--resume", action="store_true", help="continue the search in --out up to --budget runs")
     p.set_defaults(func=cmd_search)

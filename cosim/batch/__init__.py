@@ -102,6 +102,8 @@ def _run_locked(jobs: Sequence[Job], out: Path, runner: Backend, timeout_s: floa
                 progress: bool, note_strays: bool = True) -> pd.DataFrame:
     jobs = dedupe(jobs)
     todo = _resumed(out, jobs, note_strays) if resume else list(jobs)
+    if not resume and note_strays:
+        _note_other_batches(out, jobs)
     n_failed = 0
     timing_rows: list[dict[str, object]] = []
 
@@ -163,17 +165,33 @@ def _run_locked(jobs: Sequence[Job], out: Path, runner: Backend, timeout_s: floa
     return summary
 
 
+def _stray_runs(out: Path, jobs: Sequence[Job]) -> list[str]:
+    known = {j.run_id for j in jobs}
+    return sorted(d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known)
+
+
+def _note_other_batches(out: Path, jobs: Sequence[Job]) -> None:
+    """A batch into a folder that holds another batch's runs says that they stay out of its summary."""
+    strays = _stray_runs(out, jobs)
+    if strays:
+        print(f"batch: {len(strays)} run folder(s) in {out / 'runs'} are of another batch (other seeds, "
+              f"controllers or scenarios) and are left out of this summary and report: {', '.join(strays[:3])}"
+              f"{', ...' if len(strays) > 3 else ''}; give each batch its own --out to keep both",
+              file=sys.stderr)
+
+
 def _resumed(out: Path, jobs: list[Job], note_strays: bool) -> list[Job]:
     """The jobs ``--resume`` runs again (saying why), noting run folders that belong to other inputs."""
     todo, why = resume_plan(out, jobs)
     for reason, ids in why.items():
         print(f"resume: rerunning {len(ids)} run(s): {reason}: {', '.join(ids[:3])}"
               f"{', ...' if len(ids) > 3 else ''}", file=sys.stderr)
-    known = {j.run_id for j in jobs}
-    strays = [d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known] if note_strays else []
+    strays = _stray_runs(out, jobs) if note_strays else []
     if strays:
         print(f"resume: {len(strays)} run folder(s) in {out / 'runs'} belong to other inputs (a changed "
-              f"scenario file?) and are left out of the summary: {', '.join(strays[:3])}"
+              "scenario file, other seeds or controllers, or a run id of an older version: names longer than 60 "
+              "characters or with other characters than [A-Za-z0-9_.-] now carry a digest, so those runs are "
+              f"rerun) and are left out of the summary: {', '.join(strays[:3])}"
               f"{', ...' if len(strays) > 3 else ''}", file=sys.stderr)
     return todo
 

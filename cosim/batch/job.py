@@ -3,7 +3,9 @@
 A run's folder is ``out/runs/<run_id>/`` with ``run_id = <name>-<hash>__<controller>__s<seed>``: ``name`` the
 scenario's validated name, ``hash`` 8 hex digits of the sha256 of the scenario file's resolved path and
 content, so two scenarios (the same stem in two folders, or a file that changed) never share a folder, and
-no name can reach outside ``out`` (names are ``[A-Za-z0-9_.-]``, see :data:`cosim.scenario.NAME_PATTERN`).
+no name can reach outside ``out`` (see :func:`id_part`: a name or controller longer than 60 characters or
+with characters other than ``[A-Za-z0-9_.-]`` is cut and carries a digest of its full text, so two
+controllers that agree in their first 60 characters never share a folder).
 
 A run's identity (:meth:`Job.identity`: run id, scenario content hash, duration, controller, policy hash,
 seed, project version) is written into its ``summary.parquet``; ``--resume`` keeps a finished run only when
@@ -35,6 +37,15 @@ def slug(text: str, max_len: int = 60) -> str:
     """``text`` with every character but ``[A-Za-z0-9_.-]`` replaced by '_' (no leading '.'): a safe file name."""
     s = re.sub(r"[^A-Za-z0-9_.-]", "_", text)[:max_len].lstrip(".")
     return s or "_"
+
+
+def id_part(text: str) -> str:
+    """``text`` as a part of a run id that no other text shares: itself when it is a safe file name of at
+    most 60 characters (the run ids of earlier versions), else its slug cut to 47 characters, '~' and 12 hex
+    digits of the sha256 of the full text ('~' never occurs in a name kept as it is)."""
+    if slug(text) == text:
+        return text
+    return f"{slug(text, 47)}~{hashlib.sha256(text.encode()).hexdigest()[:12]}"
 
 
 @dataclass(frozen=True)
@@ -97,7 +108,7 @@ class Job:
     @property
     def run_id(self) -> str:
         h = f"-{self.run_hash[:8]}" if self.run_hash and not self.name.endswith(self.run_hash[:8]) else ""
-        return f"{slug(self.name)}{h}__{slug(self.controller)}__s{int(self.seed)}"
+        return f"{id_part(self.name)}{h}__{id_part(self.controller)}__s{int(self.seed)}"
 
     def identity(self) -> dict[str, object]:
         """What the run's result depends on, as written into its summary row."""
