@@ -89,7 +89,7 @@ def score(summary: pd.DataFrame) -> dict[str, float]:
     ``impact_speed_mps``: the sum of a run's impact speeds (summary column ``impact_speed_sum_mps``).
     """
     s = summary.copy()
-    failed = s["status"].isin(["failed", "error"])
+    failed = s["status"].isin(["failed", "error", "invalid"])
     s["impact_speed_mps"] = s["impact_speed_sum_mps"] if "impact_speed_sum_mps" in s else 0.0
     s.loc[failed, "collisions"] = s.loc[failed, "collisions"].fillna(0).clip(lower=1)
     terms = {k: float(pd.to_numeric(s[k], errors="coerce").fillna(0.0).mean()) for k in COST_WEIGHTS}

@@ -292,7 +292,7 @@ def write_report(dir: Path | str) -> Path:
     if broken:
         lines += ["## Broken scenario bounds", "", "Runs that break the `[bounds]` their scenario file states for "
                   "their controller (`cosim.scenario.check_bounds`):", "", *[f"- {b}" for b in broken], ""]
-    failed = s[s["status"].isin(["failed", "error"])]
+    failed = s[s["status"].isin(["failed", "error", "invalid"])]
     if len(failed):
         lines += ["## Failed runs", "",
                   _md_table(failed[["scenario", "controller", "seed", "status", "error"]].assign(

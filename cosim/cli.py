@@ -8,9 +8,12 @@ and the reason, and exits with status 2 without a traceback.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -18,17 +21,19 @@ import pandas as pd
 from cosim import cliargs
 
 EXIT_BAD_INPUT = 2
+RUN_TIMEOUT_S = 900.0  # cosim run's default wall-clock limit [s]: cosim.batch.DEFAULT_TIMEOUT_S
 
 
 def _bad_input_types() -> tuple[type[BaseException], ...]:
     from cosim.control import CheckpointError
-    from cosim.registry import PresetError
+    from cosim.registry import ControllerError, PresetError
     from cosim.runner import OutputError
     from cosim.scenario import ScenarioError
     from cosim.tracks import TrackError
 
     types: list[type[BaseException]] = [
-        ScenarioError, TrackError, CheckpointError, PresetError, OutputError, KeyError, FileNotFoundError,
+        ScenarioError, TrackError, CheckpointError, PresetError, ControllerError, OutputError, KeyError,
+        FileNotFoundError,
     ]
     return tuple(types)
 
@@ -40,13 +45,52 @@ def _print_summary(summary: dict[str, object]) -> None:
         print(df.to_string())
 
 
+class RunTimeout(Exception):
+    """``cosim run`` went past ``--timeout``."""
+
+
+@contextlib.contextmanager
+def _run_deadline(timeout_s: float) -> Iterator[None]:
+    """Raise RunTimeout in the main thread after ``timeout_s`` (0: never); a run stuck where no signal
+    reaches Python (inside a C call) is ended by a watchdog 10 s later with exit status 1."""
+    if not timeout_s or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def expire(signum: int, frame: object) -> None:
+        raise RunTimeout
+
+    def hard_stop() -> None:
+        print(f"cosim: error: --timeout: the run did not finish within {timeout_s:g} s and did not stop; "
+              "nothing was written", file=sys.stderr)
+        os._exit(1)
+
+    old = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, timeout_s)
+    watchdog = threading.Timer(timeout_s + 10.0, hard_stop)
+    watchdog.daemon = True
+    watchdog.start()
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+        watchdog.cancel()
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from cosim.runner import run_episode
 
-    res = run_episode(
-        args.scenario, args.controller, seed=args.seed, out=args.out, sumo_api=args.sumo_api, gui=args.gui,
-        duration_s=args.duration, policy_path=args.policy,
-    )
+    try:
+        with _run_deadline(args.timeout):
+            res = run_episode(
+                args.scenario, args.controller, seed=args.seed, out=args.out, sumo_api=args.sumo_api,
+                gui=args.gui, duration_s=args.duration, policy_path=args.policy,
+            )
+    except RunTimeout:
+        print(f"cosim: error: --timeout: the run did not finish within {args.timeout:g} s (a controller or SUMO "
+              "that hangs?); nothing was written (raise --timeout, or 0 for none)", file=sys.stderr)
+        return 1
     _print_summary(res.summary)
     if args.out:
         print(f"wrote {Path(args.out) / 'trace.parquet'} and {Path(args.out) / 'summary.parquet'}")
@@ -54,6 +98,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         src = args.scenario
         print(f"cosim: error: {src}: SUMO stopped the run at {res.summary.get('sim_time_s', 0.0):.1f} s: "
               f"{res.summary['error']}", file=sys.stderr)
+        return 1
+    if res.summary["status"] == "invalid":  # the controller's command was not finite: the run stopped there
+        print(f"cosim: error: --controller: {res.summary['error']}; the run stopped there (status invalid)",
+              file=sys.stderr)
         return 1
     return 0
 
@@ -88,13 +136,14 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 def cmd_freeze(args: argparse.Namespace) -> int:
     from cosim.io import write_atomic
-    from cosim.runner import check_writable
+    from cosim.runner import check_output_file, check_writable
     from cosim.variation import frozen_toml
 
     text = frozen_toml(args.scenario, args.seed)
     if args.out is None:
         print(text, end="")
         return 0
+    check_output_file(Path(args.out))
     check_writable(Path(args.out).parent)
     write_atomic(args.out, text)
     print(f"wrote {args.out}")
@@ -116,6 +165,8 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="how to talk to SUMO: libsumo (in process, fast) or traci (a socket); --backend is the old "
                         "name of this option")
     p.add_argument("--gui", action="store_true", help="watch in sumo-gui (through TraCI)")
+    p.add_argument("--timeout", type=cliargs.nonneg_float, default=RUN_TIMEOUT_S,
+                   help=f"wall-clock limit of the run [s] (default {RUN_TIMEOUT_S:g}, as cosim batch; 0 = none)")
     p.set_defaults(func=cmd_run)
 
 
@@ -158,7 +209,7 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_check)
     p = sub.add_parser("freeze", help="write the plain scenario that reproduces one sampled run")
     p.add_argument("scenario", help="scenario name or .toml path (with distributions)")
-    p.add_argument("--seed", type=int, required=True, help="the run's seed (it samples the distributions)")
+    p.add_argument("--seed", type=cliargs.seed, required=True, help="the run's seed (it samples the distributions)")
     p.add_argument("--out", type=Path, default=None, help="output .toml (default: print it)")
     p.set_defaults(func=cmd_freeze)
     from cosim.search import add_search_command

@@ -8,6 +8,7 @@ controllers themselves live above the world (``agents``) and register through :m
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
 
@@ -25,6 +26,22 @@ class Command:
     steer: float
     accel: float
     components: dict[str, float] = field(default_factory=dict)
+
+
+def command_problem(cmd: object) -> str | None:
+    """Why ``cmd`` cannot drive (None: it can): not a :class:`Command`, or a steer or accel that is not a
+    finite number. The runner stops a run at such a command with status ``invalid``."""
+    if not isinstance(cmd, Command):
+        return f"act returned {type(cmd).__name__}, not a cosim.control.Command"
+
+    def finite(v: object) -> bool:
+        try:
+            return not isinstance(v, bool) and math.isfinite(float(v))  # type: ignore[arg-type]
+        except (TypeError, ValueError):
+            return False
+
+    bad = [f"{k} = {v!r}" for k, v in (("steer", cmd.steer), ("accel", cmd.accel)) if not finite(v)]
+    return f"a non-finite command ({', '.join(bad)})" if bad else None
 
 
 @dataclass(frozen=True, slots=True)

@@ -22,10 +22,13 @@ FILE_MODE = 0o644
 def atomic_path(path: str | os.PathLike[str], *, mode: int = FILE_MODE) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on a clean exit it is synced and renamed to ``path``.
 
+    ``path`` must be a regular file or missing: a folder or a device is refused (OSError) before anything
+    is written.
     For writers that want a file name (``DataFrame.to_parquet``, netconvert's ``-o``). The folder is made
     when missing. On any exception the temporary file is removed and the target is left as it was.
     """
     target = Path(path)
+    _refuse_special(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
     os.close(fd)
@@ -38,6 +41,21 @@ def atomic_path(path: str | os.PathLike[str], *, mode: int = FILE_MODE) -> Itera
         os.replace(tmp, target)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def _refuse_special(target: Path) -> None:
+    """An atomic write replaces a regular file only: never a folder, a device (``/dev/full``), a pipe."""
+    import errno
+    import stat
+
+    try:
+        mode = os.stat(target).st_mode
+    except OSError:
+        return  # missing (or unreadable: the write itself then says why)
+    if stat.S_ISDIR(mode):
+        raise IsADirectoryError(errno.EISDIR, "is a directory", str(target))
+    if not stat.S_ISREG(mode):
+        raise OSError(errno.EINVAL, "is not a regular file (a device, pipe or socket)", str(target))
 
 
 def write_atomic(path: str | os.PathLike[str], data: bytes | str, *, mode: int = FILE_MODE) -> Path:

@@ -85,6 +85,11 @@ def check_new_name(name: str, replaceable: Iterable[str] = ()) -> str | None:
     return None
 
 
+class ControllerError(TypeError):
+    """A controller's factory raised, or built something that is not a :class:`cosim.control.Controller`:
+    the same on every run (a batch records it as ``error``; the CLI prints one line)."""
+
+
 class UnknownController(KeyError):
     """A controller name that no registry entry, entry point or ``module:factory`` string resolves."""
 
@@ -198,13 +203,26 @@ def resolve(name: str) -> Factory:
 
 
 def make_controller(name: str, ctx: ControllerContext) -> Controller:
-    """Build the controller ``name`` (see :func:`resolve`); it must follow :class:`cosim.control.Controller`."""
-    ctrl = resolve(name)(ctx)
+    """Build the controller ``name`` (see :func:`resolve`); it must follow :class:`cosim.control.Controller`.
+
+    A factory that raises (other than a CheckpointError or PresetError, which name their file) or returns
+    something else raises :class:`ControllerError`."""
+    from cosim.control import CheckpointError
+
+    factory = resolve(name)
+    try:
+        ctrl = factory(ctx)
+    except (CheckpointError, PresetError, UnknownController):
+        raise
+    except Exception as exc:  # noqa: BLE001 - the user's factory: any failure is one clear line
+        raise ControllerError(f"controller {name!r}: its factory raised {type(exc).__name__}: "
+                              f"{' '.join(str(exc).split())[:300]}") from None
     if not isinstance(getattr(ctrl, "requirements", None), Requirements):
-        raise TypeError(f"controller {name!r}: {type(ctrl).__name__} has no `requirements` "
-                        "(a cosim.control.Requirements)")
-    if not isinstance(ctrl, Controller):
-        raise TypeError(f"controller {name!r}: {type(ctrl).__name__} lacks name, reset or act")
+        raise ControllerError(f"controller {name!r}: its factory returned {type(ctrl).__name__}, which has no "
+                              "`requirements` (a cosim.control.Requirements)")
+    if not isinstance(ctrl, Controller) or not all(callable(getattr(ctrl, m, None)) for m in ("reset", "act")):
+        raise ControllerError(f"controller {name!r}: its factory returned {type(ctrl).__name__}, which lacks "
+                              "name, reset or act")
     return ctrl
 
 
@@ -278,6 +296,6 @@ def _sumo(ctx: ControllerContext) -> Controller:
     return SumoDriver()
 
 
-__all__ = ["ControllerContext", "ControllerSource", "Factory", "PresetError", "SumoDriver", "UnknownController",
+__all__ = ["ControllerContext", "ControllerError", "ControllerSource", "Factory", "PresetError", "SumoDriver", "UnknownController",
            "check_data_name", "check_new_name", "controller_names", "controller_source", "describe", "is_data_name",
            "make_controller", "register", "resolve", "restrict_imports"]

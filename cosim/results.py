@@ -12,7 +12,7 @@ Every trace carries its run keys (``scenario``, ``controller``, ``seed`` columns
 (``DataFrame.attrs["units"]``, from :data:`TRACE_UNITS`).
 
 Aggregates are over seeds, per (scenario, controller), over the runs that finished (status other than
-``failed``). Each aggregated metric of the registry (:mod:`cosim.metrics`) has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
+``failed``, and other than ``invalid``: a run stopped at a controller's non-finite command). Each aggregated metric of the registry (:mod:`cosim.metrics`) has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
 interval of the mean from Student's t distribution (``scipy.stats.t``, n-1 degrees of freedom, the sample
 standard deviation); NaN with fewer than two runs. The share of runs with a collision uses the same t
 interval on the 0/1 indicator (for small n a Wilson interval would be tighter near 0 and 1).
@@ -76,7 +76,7 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     a vehicle closing in has no TTC); ``*_n`` columns are not kept, except ``min_ttc_s_runs``.
     """
     names = [m.name for m in aggregated()]  # the metrics registry (cosim.metrics)
-    cols = ["scenario", "controller", "runs", "failed_runs", "error_runs", "seeds"]
+    cols = ["scenario", "controller", "runs", "failed_runs", "error_runs", "invalid_runs", "seeds"]
     for m in names:
         cols += [f"{m}_mean", f"{m}_ci95"]
     cols.append("min_ttc_s_runs")
@@ -86,10 +86,12 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     per_run = per_run_metrics(summary)
     for (scn, ctrl), g in summary.groupby(["scenario", "controller"], sort=False):
         done = g["status"] != "failed"
-        pr = per_run.loc[g.index[done.to_numpy()]]
+        valid = done & (g["status"] != "invalid")  # a run stopped at a non-finite command measures nothing
+        pr = per_run.loc[g.index[valid.to_numpy()]]
         row: dict[str, object] = {
             "scenario": scn, "controller": ctrl, "runs": len(g), "failed_runs": int((~done).sum()),
-            "error_runs": int((g["status"] == "error").sum()), "seeds": int(g["seed"].nunique()),
+            "error_runs": int((g["status"] == "error").sum()), "invalid_runs": int((g["status"] == "invalid").sum()),
+            "seeds": int(g["seed"].nunique()),
         }
         for m in names:
             mean, ci, n = mean_ci95(pr[m])

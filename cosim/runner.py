@@ -20,6 +20,7 @@ from libsumo import TraCIException
 from cosim import rules
 from cosim.avoidability import AvoidabilityMonitor
 from cosim.collisions import collision_columns
+from cosim.control import command_problem
 from cosim.dynamics import VehicleParams
 from cosim.io import atomic_path
 from cosim.metrics import summarize
@@ -79,6 +80,23 @@ def check_writable(out: Path) -> None:
         raise OutputError(f"{out}: results cannot be written there: {exc.strerror or exc}") from None
 
 
+def check_output_file(path: Path) -> None:
+    """OutputError unless ``path`` may be replaced by a regular file: a folder, a device (``/dev/full``), a
+    pipe or a socket is never replaced by an atomic write."""
+    import stat
+
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot be written: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(mode):
+        raise OutputError(f"{path}: is a directory; give a file name (e.g. {path / 'frozen.toml'})")
+    if not stat.S_ISREG(mode):
+        raise OutputError(f"{path}: is not a regular file (a device, pipe or socket); give a file name")
+
+
 def write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
     """Write a DataFrame to Parquet via a temporary file and ``os.replace`` (no half-written files)."""
     with atomic_path(path) as tmp:
@@ -108,7 +126,8 @@ def run_episode(
     """Drive one episode to its time limit (or until the ego is lost) and summarise it.
 
     A SUMO failure mid-run does not raise: the run's status becomes ``error`` with the reason, and the
-    steps recorded so far are kept. Bad input (scenario, track, controller name) raises before SUMO starts.
+    steps recorded so far are kept. A command that is not finite (NaN, inf) or not a Command ends the run
+    with status ``invalid``, the reason and the step in ``error``. Bad input (scenario, track, controller name) raises before SUMO starts.
     """
     if isinstance(scenario, Scenario):
         scn = scenario
@@ -134,6 +153,11 @@ def run_episode(
         avoid.observe(snap)
         for _ in range(n_steps):
             cmd = ctrl.act(snap.sensors)
+            problem = command_problem(cmd)
+            if problem is not None:  # never driven on as if fine: the run stops, status invalid
+                status, error = "invalid", (f"step {len(rows)} (t = {len(rows) * scn.step_length_s:.3g} s): the "
+                                            f"controller {controller!r} returned {problem}")
+                break
             snap = world.step(cmd.steer, cmd.accel)
             avoid.observe(snap)
             rows.append(_row(snap, cmd.components))

@@ -236,7 +236,7 @@ class _Search:
         rows = {str(r["scenario"]): r for r in summary.to_dict("records")}
         for t, job in zip(trials, jobs, strict=True):
             row = rows.get(job.scenario_name)
-            if row is None or row.get("status") in ("failed", "error"):
+            if row is None or row.get("status") in ("failed", "error", "invalid"):
                 self.study.tell(t, state=self.state.FAIL)
                 continue
             value, failed = score(row, cfg.objective, self.threshold)

@@ -119,10 +119,10 @@ def _run_locked(jobs: Sequence[Job], out: Path, runner: Backend, timeout_s: floa
         nonlocal n_failed
         timing_rows.append({"run_id": job.run_id, **timings})
         fresh[job.run_id] = summary
-        if summary.get("status") == "error":
+        if summary.get("status") in ("error", "invalid"):
             n_failed += 1
             if progress:
-                bar.write(f"error: {job.run_id}: {summary.get('error')}", file=sys.stderr)
+                bar.write(f"{summary.get('status')}: {job.run_id}: {summary.get('error')}", file=sys.stderr)
         bar.update(1)
         bar.set_postfix(failed=n_failed)
 
@@ -273,7 +273,11 @@ def cmd_batch(args: argparse.Namespace) -> int:
     writer = plugins.report_writer()
     if not args.no_report and writer is not None:
         print(f"wrote {writer(out)}")
-    bad = int(summary["status"].isin(["failed", "error"]).sum()) if len(summary) else 0
+    bad = int(summary["status"].isin(["failed", "error", "invalid"]).sum()) if len(summary) else 0
+    if len(summary) and (summary["status"] == "invalid").any():
+        inv = summary[summary["status"] == "invalid"]
+        print(f"batch: {len(inv)} run(s) invalid (a controller returned a non-finite command; the run stopped "
+              f"there), e.g. {inv.iloc[0]['run_id']}: {inv.iloc[0]['error']}", file=sys.stderr)
     return 0 if bad == 0 else 1
 
 

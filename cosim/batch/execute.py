@@ -21,11 +21,12 @@ class ResultWriteError(OSError):
 def deterministic_errors() -> tuple[type[BaseException], ...]:
     """Exceptions that mean the run itself is refused (rerunning gives the same): recorded as ``error``."""
     from cosim.control import CheckpointError
+    from cosim.registry import ControllerError
     from cosim.scenario import ScenarioError
     from cosim.session import SumoError
     from cosim.tracks import TrackError
 
-    types: list[type[BaseException]] = [ScenarioError, TrackError, CheckpointError, SumoError]
+    types: list[type[BaseException]] = [ScenarioError, TrackError, CheckpointError, SumoError, ControllerError]
     try:
         import libsumo
 

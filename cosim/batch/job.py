@@ -12,8 +12,10 @@ seed, project version) is written into its ``summary.parquet``; ``--resume`` kee
 its identity matches the job and its files are complete (:func:`kept_run_problem`).
 
 Status of a run: ``ok`` / ``lost`` (the episode ended), ``error`` (deterministic: SUMO or the scenario
-refused the run; rerunning gives the same, so ``--resume`` keeps it), ``failed`` (infrastructure: a worker
-crash, a timeout, an exception of ours; ``--resume`` tries it again).
+refused the run, or the controller's factory failed; rerunning gives the same, so ``--resume`` keeps it),
+``invalid`` (the controller returned a NaN or infinite command, or no Command: the run stopped at that step,
+``error`` says which and when; kept by ``--resume``, left out of the aggregates, and the batch exits 1),
+``failed`` (infrastructure: a worker crash, a timeout, an exception of ours; ``--resume`` tries it again).
 """
 
 from __future__ import annotations

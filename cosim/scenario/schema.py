@@ -299,6 +299,13 @@ class Scenario(_Frozen):
 
     def with_overrides(self, **changes: object) -> Scenario:
         """A validated copy with top-level fields replaced (e.g. ``seed``, ``duration_s``)."""
+        from pydantic import ValidationError
+
+        from cosim.scenario.errors import validation_to_error
+
         data = self.model_dump()
         data.update(changes)
-        return Scenario.model_validate(data)
+        try:
+            return Scenario.model_validate(data)
+        except ValidationError as exc:  # e.g. --duration shorter than one step: one line naming the field
+            raise validation_to_error(self.source or self.name, exc) from None

@@ -6,6 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
+from cosim import cliargs
 from cosim.trackgen.family import family_spec
 from cosim.trackgen.friction import friction_lap_speed
 from cosim.trackgen.layout import generate
@@ -64,7 +65,7 @@ def add_tracks_command(sub: argparse._SubParsersAction) -> None:
     for opt, field in _CLI_FIELDS.items():
         info = TrackGenSpec.model_fields[field]
         typ = int if isinstance(getattr(d, field), int) else float
-        g.add_argument(f"--{opt.replace('_', '-')}", dest=opt, type=typ, default=None,
+        g.add_argument(f"--{opt.replace('_', '-')}", dest=opt, type=cliargs.seed if opt == "seed" else typ, default=None,
                        help=f"{info.description} (default {getattr(d, field)})")
     g.add_argument("--family", action="store_true",
                    help="draw the parameters from the training family (cosim.trackgen.FAMILY_DEFAULT) by --seed")
