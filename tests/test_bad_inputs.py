@@ -102,6 +102,24 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     # paths SUMO or the OS cannot take
     ("net_with_comma.toml", "track", ("sq,uare.net.xml", "splits file names at ','"), True),
     ("symlink_loop_track.toml", "track", ("loop_a.net.xml", "cannot resolve the path: a symlink loop"), True),
+    # issue 25, bounded sizes: SUMO's numeric options within documented bounds
+    ("sumo_scale_huge.toml", "sumo.extra_options", ("'1e9'", "--scale", "bound [0, 10]"), True),
+    ("sumo_threads_huge.toml", "sumo.extra_options", ("'2147483647'", "--threads", "bound [1, 64]"), True),
+    ("sumo_scale_negative.toml", "sumo.extra_options", ("'-3'", "--scale"), False),
+    ("sumo_bool_word.toml", "sumo.extra_options", ("'maybe'", "--eager-insert", "true, false"), False),
+    ("sumo_sublane_tiny.toml", "sumo.extra_options", ("'0.0001'", "--lateral-resolution", ">= 0.05"), False),
+    ("sumo_speeddev_nan.toml", "sumo.extra_options", ("'nan'", "--default.speeddev"), False),
+    ("ego_1000m.toml", "ego.vehicle", ("length must be in (0, 30] m", "1000.0"), True),
+    ("ego_too_wide.toml", "ego.vehicle", ("width must be in (0, 4] m", "50.0"), False),
+    # issue 25, nonsense that used to be accepted: events that never fire, loops nothing can drive
+    ("event_after_end.toml", "events[0].at_s", ("60 s is after the scenario's end", "never fire"), True),
+    ("event_just_after_end.toml", "events[0].at_s", ("10.5 s is after", "duration_s = 10 s"), False),
+    ("lane_speed_zero.toml", "track", ("lane speed 0 on n", "speed > 0"), True),
+    ("loop_too_short.toml", "track", ("the loop is 14.1 m long", "shorter than 40 m"), True),
+    ("track_empty.toml", "track", ("is empty",), True),
+    ("track_blank.toml", "track", ("is empty",), False),
+    ("loop_edges_twice.toml", "loop_edges", ("edge 'e' is listed twice",), True),
+    ("loop_edges_empty.toml", "loop_edges", ("is empty",), False),
 ]
 # paths that are not corpus files: (path relative to tests/, field, reason words)
 PATH_CASES: list[tuple[str, str, tuple[str, ...]]] = [

@@ -6,6 +6,7 @@ Units: metres; lane 0 is the rightmost lane.
 
 from __future__ import annotations
 
+import functools
 from typing import TYPE_CHECKING
 
 from cosim.scenario.errors import ScenarioError
@@ -18,6 +19,7 @@ if TYPE_CHECKING:
 def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, vehicle_width_m: float) -> None:
     """Checks that need the loaded track: start within the loop, lanes that exist, no overlap with the ego."""
     src = scn.source or scn.name
+    _check_loop(scn, track, vehicle_length_m, src)
     if scn.ego.start_s_m >= track.length:
         raise ScenarioError(
             src, "ego.start_s_m", f"{scn.ego.start_s_m} m is beyond the loop (length {track.length:.1f} m)"
@@ -59,6 +61,59 @@ def check_against_track(scn: Scenario, track: Track, vehicle_length_m: float, ve
     for k, ev in enumerate(scn.events):
         if ev.lane is not None and ev.lane >= track.lanes:
             raise ScenarioError(src, f"events[{k}].lane", f"lane {ev.lane} does not exist (track has {track.lanes})")
+
+
+MIN_LOOP_LENGTH_M = 40.0  # shortest loop a scenario may drive [m]; and at least MIN_LOOP_EGO_LENGTHS ego lengths
+MIN_LOOP_EGO_LENGTHS = 5
+
+
+def _check_loop(scn: Scenario, track: Track, vehicle_length_m: float, src: str) -> None:
+    """A loop a car can drive: long enough for the ego, and no lane on it with a speed limit of 0."""
+    shortest = max(MIN_LOOP_LENGTH_M, MIN_LOOP_EGO_LENGTHS * vehicle_length_m)
+    field = "loop_edges" if scn.loop_edges is not None else "track"
+    if track.length < shortest:
+        raise ScenarioError(src, field, f"the loop is {track.length:.1f} m long, shorter than {shortest:g} m "
+                            f"(at least {MIN_LOOP_LENGTH_M:g} m and {MIN_LOOP_EGO_LENGTHS} ego lengths)")
+    stopped = sorted({p.edge for p in track.pieces if not p.internal and not p.speed > 0})
+    stopped += [ln for ln in _stopped_lanes(scn, {p.edge for p in track.pieces}) if ln.rsplit("_", 1)[0] not in stopped]
+    if stopped:
+        raise ScenarioError(src, "track", f"lane speed 0 on {', '.join(stopped[:5])}: no vehicle moves there "
+                            "(give every lane of the loop a speed > 0 m/s)")
+
+
+def _stopped_lanes(scn: Scenario, edges: set[str]) -> list[str]:
+    """The loop's lanes of a user net whose ``speed`` is not > 0 (the track keeps one speed per edge)."""
+    import os
+
+    if not (isinstance(scn.track, str) and scn.track.endswith(".net.xml")):
+        return []
+    try:
+        stamp = os.stat(scn.track).st_mtime_ns
+    except OSError:
+        return []
+    return [ln for ln in _net_stopped_lanes(scn.track, stamp) if ln.rsplit("_", 1)[0] in edges]
+
+
+@functools.lru_cache(maxsize=32)
+def _net_stopped_lanes(net: str, stamp: int) -> tuple[str, ...]:
+    """Every normal lane of ``net`` with a speed that is not > 0 (read once per file version)."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        lanes = ET.parse(net).getroot().iter("lane")
+    except (ET.ParseError, OSError):
+        return ()  # the net loader reports a broken net
+    out = []
+    for el in lanes:
+        if el.get("id", ":").startswith(":"):
+            continue  # junction-internal lanes
+        try:
+            ok = float(el.get("speed", "1")) > 0
+        except ValueError:
+            ok = False
+        if not ok:
+            out.append(str(el.get("id")))
+    return tuple(out)
 
 
 MIN_BACKGROUND_SPACING_M = 8.0  # closest start spacing of background cars on one lane (cosim.session) [m]

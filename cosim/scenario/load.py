@@ -97,12 +97,23 @@ def load_scenario(name_or_path: str | Path, seed: int | None = None) -> Scenario
         data["name"] = str(data["name"]) + VARIANT_SEP + str(name_or_path).rpartition(VARIANT_SEP)[2]
     data = sampled_data(data, str(path), seed, fixed)
     try:
-        return Scenario.model_validate(data)
+        scn = Scenario.model_validate(data)
     except ValidationError as exc:
         err = validation_to_error(path, exc)
         if seed is not None and data.get("params"):
             raise ScenarioError(path, err.field, f"{err.reason} (drawn for seed {seed})") from None
         raise err from None
+    check_event_times(scn, path)
+    return scn
+
+
+def check_event_times(scn: Scenario, path: Path | str) -> None:
+    """An event of the file timed after the file's own end would never fire: a mistake, refused. (A shorter
+    ``--duration`` given for one run is the user's choice and is not checked.)"""
+    for k, ev in enumerate(scn.events):
+        if ev.at_s is not None and ev.at_s > scn.duration_s:
+            raise ScenarioError(path, f"events[{k}].at_s", f"{ev.at_s:g} s is after the scenario's end "
+                                f"(duration_s = {scn.duration_s:g} s): the event would never fire")
 
 
 def raw_scenario(name_or_path: str | Path) -> dict:

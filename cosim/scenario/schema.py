@@ -19,6 +19,7 @@ from cosim.trackgen import GeneratedTrack
 MAX_DURATION_S = 1e7  # longest episode or event time accepted [s] (115 days; SUMO's clock ends near 9.2e12 s)
 MAX_SPEED_MPS = 100.0  # fastest speed a scenario may ask for [m/s] (360 km/h)
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.@=,+-]{0,199}$"  # names name folders: no '/', no leading '.'
+MAX_VEHICLE_SIZE_M = {"length": 30.0, "width": 4.0}  # the largest ego a scenario may state [m] (a road train)
 
 
 PosFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
@@ -90,6 +91,8 @@ class EgoSpec(_Frozen):
                 raise ValueError(f"unknown vehicle parameter {key!r} (known: {', '.join(known)})")
             if not math.isfinite(value):
                 raise ValueError(f"{key} must be finite (got {value!r})")
+            if key in MAX_VEHICLE_SIZE_M and not 0 < value <= MAX_VEHICLE_SIZE_M[key]:
+                raise ValueError(f"{key} must be in (0, {MAX_VEHICLE_SIZE_M[key]:g}] m (got {value!r})")
         try:
             VehicleParams(**cast("dict[str, Any]", v))  # names checked above, values by VehicleParams
         except (TypeError, ValueError) as exc:
@@ -252,6 +255,8 @@ class Scenario(_Frozen):
     @classmethod
     def _generated_track(cls, v: object) -> object:
         """A table is a generated track: report its own field (e.g. ``generated.min_radius_m``), not the union's."""
+        if isinstance(v, str) and not v.strip():
+            raise ValueError("is empty: name a bundled track, a .net.xml path or { generated = { ... } }")
         if isinstance(v, str | GeneratedTrack):
             return v
         if not isinstance(v, dict):
@@ -262,6 +267,19 @@ class Scenario(_Frozen):
         except ValidationError as exc:
             err = exc.errors()[0]
             raise ValueError(f"{_loc(err)}: {_reason(err)}") from None
+
+    @field_validator("loop_edges")
+    @classmethod
+    def _loop_once(cls, v: list[str] | None) -> list[str] | None:
+        """A loop passes each edge once, in driving order: an empty list or an edge named twice is a typo."""
+        if v is None:
+            return v
+        if not v:
+            raise ValueError("is empty: list the loop's edges in driving order, or leave loop_edges out")
+        dup = next((e for e in v if v.count(e) > 1), None)
+        if dup is not None:
+            raise ValueError(f"edge {dup!r} is listed twice (a loop passes each edge once)")
+        return v
 
     @field_validator("duration_s")
     @classmethod
