@@ -27,6 +27,7 @@ import pandas as pd  # noqa: E402
 from cosim.io import write_atomic  # noqa: E402
 from cosim.metrics import NO_TTC, aggregated  # noqa: E402
 from cosim.results import Results, load, write_by_scenario  # noqa: E402
+from cosim.runner import check_writable  # noqa: E402
 from cosim.scenario import batch_bound_violations  # noqa: E402
 
 COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -242,9 +243,9 @@ def safety_section(res: Results, d: Path) -> list[str]:
 def write_report(dir: Path | str) -> Path:
     """Write ``DIR/by_scenario.csv``, ``DIR/report.md`` and ``DIR/plots/*.png`` from the batch's data."""
     d = Path(dir)
-    res = load(d, write_csv=True)
     plots = d / "plots"
-    plots.mkdir(exist_ok=True)
+    check_writable(plots)  # a file named plots is one line (OutputError), not a traceback
+    res = load(d, write_csv=True)
     for old in plots.glob("*.png"):
         old.unlink()
     s, by = res.summary, res.by_scenario

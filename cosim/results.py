@@ -28,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 from cosim.metrics import aggregated
+from cosim.scenario import ScenarioError
 
 TRACE_UNITS: dict[str, str] = {
     "time": "s", "x": "m", "y": "m", "yaw": "rad", "speed": "m/s", "vx": "m/s", "vy": "m/s", "s": "m",
@@ -102,10 +103,41 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=cols)
 
 
-def _read_parquet(path: Path) -> pd.DataFrame:
-    """Read by an open handle: a folder named like ``exp:1`` is a path, not a URL."""
-    with open(path, "rb") as f:
-        return pd.read_parquet(f)
+MAX_PARQUET_ROWS = 50_000_000  # rows of one result file the reader accepts (a 1e7 s run at 0.2 s steps)
+MAX_PARQUET_BYTES = 2**30  # its uncompressed size by the file's metadata [bytes]: a decompression bomb is refused
+
+
+class ResultsError(ScenarioError):
+    """A result file of a batch folder cannot be read: "file: (file): reason" (the CLI prints one line)."""
+
+
+def _read_parquet(path: Path, columns: list[str] | None = None) -> pd.DataFrame:
+    """Read a result file by an open handle (a folder named like ``exp:1`` is a path, not a URL), after
+    checking it: a regular file, not a symlink, whose metadata states at most :data:`MAX_PARQUET_ROWS` rows
+    and :data:`MAX_PARQUET_BYTES` uncompressed bytes; anything unreadable raises :class:`ResultsError`."""
+    import pyarrow.parquet as pq
+
+    def bad(reason: str) -> ResultsError:
+        return ResultsError(path, "(file)", f"{reason}; rerun that run (cosim batch --resume reruns it) or remove it")
+
+    if path.is_symlink():
+        raise bad("is a symlink; a batch folder's result files are its own")
+    try:
+        with open(path, "rb") as f:
+            meta = pq.ParquetFile(f).metadata
+            rows = int(meta.num_rows)
+            stated = sum(meta.row_group(i).column(j).total_uncompressed_size
+                         for i in range(meta.num_row_groups) for j in range(meta.num_columns))
+            size = max(stated, rows * max(meta.num_columns, 1) * 8)  # decoded: at least 8 bytes a cell
+            if rows > MAX_PARQUET_ROWS or size > MAX_PARQUET_BYTES:
+                raise bad(f"holds {rows} rows, {size / 2**20:.0f} MiB uncompressed: more than the reader's bound "
+                          f"({MAX_PARQUET_ROWS} rows, {MAX_PARQUET_BYTES / 2**20:.0f} MiB)")
+            f.seek(0)
+            return pd.read_parquet(f, columns=columns)
+    except ResultsError:
+        raise
+    except (OSError, ValueError, TypeError, KeyError, IndexError, MemoryError) as exc:
+        raise bad(f"is not a readable Parquet file (corrupt or truncated: {' '.join(str(exc).split())[:160]})") from None
 
 
 def run_path(dir: Path | str, scenario: str, controller: str, seed: int,
@@ -136,12 +168,23 @@ def run_path(dir: Path | str, scenario: str, controller: str, seed: int,
 def read_summary(dir: Path | str) -> pd.DataFrame:
     """``DIR/summary.parquet``, or the per-run summaries when the batch did not get to write it."""
     d = Path(dir)
-    if (d / "summary.parquet").is_file():
-        return _read_parquet(d / "summary.parquet")
+    if (d / "summary.parquet").is_file() or (d / "summary.parquet").is_symlink():
+        return _unique_runs(_read_parquet(d / "summary.parquet"))
     frames = [_read_parquet(p) for p in sorted((d / "runs").glob("*/summary.parquet"))]
     if not frames:
         raise FileNotFoundError(f"{d}: no batch results (summary.parquet or runs/*/summary.parquet)")
-    return pd.concat(frames, ignore_index=True)
+    return _unique_runs(pd.concat(frames, ignore_index=True))
+
+
+def _unique_runs(summary: pd.DataFrame) -> pd.DataFrame:
+    """One row per run (the last of a run that appears twice, e.g. a summary concatenated by hand), with
+    the run keys every aggregate needs; a summary without them raises ResultsError."""
+    missing = [c for c in (*RUN_KEYS, "status") if c not in summary.columns]
+    if missing:
+        raise ResultsError("summary.parquet", "(columns)", f"not a batch summary: no {', '.join(missing)}")
+    key = ["run_id"] if "run_id" in summary.columns else [*RUN_KEYS, *(
+        ["scenario_file"] if "scenario_file" in summary.columns else [])]
+    return summary.drop_duplicates(subset=key, keep="last").reset_index(drop=True)
 
 
 @dataclass(frozen=True)

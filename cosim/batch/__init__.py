@@ -301,7 +301,12 @@ def cmd_report(args: argparse.Namespace) -> int:
     if writer is None:
         raise FileNotFoundError(f"{args.dir}: no report writer is installed (the analysis plugin, entry point "
                                 "cosim.plugins: analysis)")
-    print(f"wrote {writer(args.dir)}")
+    try:
+        print(f"wrote {writer(args.dir)}")
+    except OSError as exc:  # report.md or by_scenario.csv is a folder, the disk is full, ...
+        print(f"cosim: error: {args.dir}: the report cannot be written: {exc.filename or ''}: "
+              f"{exc.strerror or exc}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -61,9 +61,11 @@ def write_failed(out_dir: Path, job: Job, reason: str, wall_time_s: float) -> di
 
 
 def read_parquet(path: Path, columns: list[str] | None = None) -> pd.DataFrame:
-    """Read a Parquet file by an open handle: a folder name with ':' (``exp:1``) is a path, not a URL."""
-    with open(path, "rb") as f:
-        return pd.read_parquet(f, columns=columns)
+    """Read a Parquet file by an open handle (a folder name with ':', ``exp:1``, is a path, not a URL),
+    bounded as :mod:`cosim.results` reads them (ResultsError for a symlink, a bomb or a damaged file)."""
+    from cosim.results import _read_parquet
+
+    return _read_parquet(Path(path), columns)
 
 
 def _num_rows(path: Path) -> int:
