@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -410,7 +411,138 @@ SECURITY_CASES: list[WorkspaceCase] = [
      {"helper.py": HELPER, "s.toml": _suite('["helper:make"]', '[sweep]\n"ego.speed_mps" = [1, 2]\n')},
      ("batch", "s.toml", "--out", "{d}/out"), ("controllers[0]", "imports code")),
 ]
-WORKSPACE_CASES: list[WorkspaceCase] = [*SECURITY_CASES]
+S_VARIED = str(ROOT / "sumo_scenarios" / "scenarios" / "ext_cut_in_varied.toml")
+NOT_SQLITE = "this is not a database\n"
+NAME_CASES: list[WorkspaceCase] = [
+    ("tune_name_escapes", "names", {}, ("tune", "smoke", "--name", "../../x", "--out", "{d}/out"),
+     ("--name", "'../../x' is not a controller name")),
+    ("tune_name_slash", "names", {}, ("tune", "smoke", "--name", "a/b", "--out", "{d}/out"), ("--name", "'a/b'")),
+    ("tune_name_builtin", "names", {}, ("tune", "smoke", "--name", "fusion", "--out", "{d}/out"),
+     ("--name", "'fusion' is a built-in controller")),
+    ("tune_name_builtin_sumo", "names", {}, ("tune", "smoke", "--name", "sumo", "--out", "{d}/out"),
+     ("'sumo' is a built-in",)),
+    ("tune_name_empty", "names", {}, ("tune", "smoke", "--name", "", "--out", "{d}/out"), ("--name", "''")),
+    ("tune_name_trial", "names", {}, ("tune", "smoke", "--name", "tune_trial_3", "--out", "{d}/out"),
+     ("--name", "tune_trial_N")),
+]
+SIZE_CASES: list[WorkspaceCase] = [
+    ("sweep_100k_points", "sizes", {"s.toml": _suite('["tracking"]', '[sweep]\n' + "".join(
+        f'"ego.{k}" = [{", ".join(str(v) for v in range(18))}]\n' for k in ("speed_mps", "start_s_m", "lateral_offset_m",
+                                                                          "target_speed_mps")))},
+     ("batch", "s.toml", "--out", "{d}/out"), ("s.toml", "sweep", "104976 grid points", "more than 10000")),
+    ("sweep_1e8_points", "sizes", {"s.toml": _suite('["tracking"]', '[sweep]\n' + "".join(
+        f'"vehicles.v{i}.speed_mps" = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n' for i in range(8)))},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep", "100000000 grid points")),
+    ("sweep_runs_over_cap", "sizes", {"s.toml": _suite('["tracking", "sumo"]', '[sweep]\n"ego.speed_mps" = ['
+                                                       + ", ".join(str(v) for v in range(10)) + "]\n").replace(
+        "seeds = [0]", 'seeds = "0-9999"')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep", "200000 runs", "more than 100000")),
+    ("batch_runs_over_cap", "sizes", {}, ("batch", "oval_empty", "oval_traffic30", "--controllers",
+                                         "tracking,sumo,fusion,ddpg,apf_tracking,fusion_safe", "--seeds", "0-9999",
+                                         "--out", "{d}/out"), ("runs", "more than 100000")),
+    ("search_budget_huge", "sizes", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "1e12",
+                                        "--out", "{d}/out"), ("--budget", "an integer")),
+    ("search_budget_over_cap", "sizes", {}, ("search", S_VARIED, "--controller", "tracking", "--budget",
+                                            "100000000", "--out", "{d}/out"), ("--budget", "[1, 100000]")),
+    ("search_workers_huge", "sizes", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                         "--workers", "100000", "--out", "{d}/out"), ("--workers", "[1, 256]")),
+    ("tune_trials_huge", "sizes", {}, ("tune", "smoke", "--trials", "99999999", "--out", "{d}/out"),
+     ("--trials", "[1, 10000]")),
+    ("tune_workers_zero", "sizes", {}, ("tune", "smoke", "--workers", "0", "--out", "{d}/out"), ("--workers",)),
+    ("run_timeout_negative", "sizes", {}, ("run", "oval_empty", "--timeout", "-1", "--out", "{d}/out"),
+     ("--timeout", ">= 0")),
+    ("run_timeout_nan", "sizes", {}, ("run", "oval_empty", "--timeout", "nan", "--out", "{d}/out"),
+     ("--timeout", "finite")),
+]
+NONFINITE_CASES: list[WorkspaceCase] = [
+    ("search_threshold_nan", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                              "--objective", "min_ttc", "--threshold", "nan", "--out", "{d}/out"),
+     ("--threshold", "finite")),
+    ("search_threshold_inf", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                              "--threshold", "inf", "--out", "{d}/out"), ("--threshold", "finite")),
+    ("search_threshold_negative", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget",
+                                                   "2", "--threshold", "-1", "--out", "{d}/out"),
+     ("--threshold", "> 0")),
+    ("search_duration_nan", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                             "--duration", "nan", "--out", "{d}/out"), ("--duration", "finite")),
+    ("tune_duration_inf", "nonfinite", {}, ("tune", "smoke", "--duration", "inf", "--out", "{d}/out"),
+     ("--duration", "finite")),
+]
+TRACEBACK_CASES: list[WorkspaceCase] = [
+    ("freeze_negative_seed", "traceback", {}, ("freeze", "oval_empty", "--seed", "-5"), ("--seed", "[0, 2147483647]")),
+    ("freeze_out_folder", "traceback", {}, ("freeze", "oval_empty", "--seed", "1", "--out", "{d}"),
+     ("is a directory",)),
+    ("freeze_out_dev_full", "traceback", {}, ("freeze", "oval_empty", "--seed", "1", "--out", "/dev/full"),
+     ("/dev/full", "not a regular file")),
+    ("freeze_out_dev_null", "traceback", {}, ("freeze", "oval_empty", "--seed", "1", "--out", "/dev/null"),
+     ("/dev/null", "not a regular file")),
+    ("search_resume_corrupt", "traceback", {"out/study.db": NOT_SQLITE},
+     ("search", S_VARIED, "--controller", "tracking", "--budget", "2", "--resume", "--out", "{d}/out"),
+     ("study.db", "not an SQLite file")),
+    ("tune_resume_corrupt", "traceback", {"out/study.db": NOT_SQLITE},
+     ("tune", "smoke", "--trials", "1", "--resume", "--out", "{d}/out"), ("study.db", "not an SQLite file")),
+    ("tune_resume_study_folder", "traceback", {"out/study.db/x": "x"},
+     ("tune", "smoke", "--trials", "1", "--resume", "--out", "{d}/out"), ("study.db", "is a directory")),
+    ("search_negative_seed", "traceback", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                              "--seed", "-3", "--out", "{d}/out"), ("--seed",)),
+    ("tune_negative_sampler_seed", "traceback", {}, ("tune", "smoke", "--sampler-seed", "-1", "--out", "{d}/out"),
+     ("--sampler-seed",)),
+    ("tune_negative_seeds", "traceback", {}, ("tune", "smoke", "--seeds", "-2", "--out", "{d}/out"), ("--seeds",)),
+    ("tracks_family_negative_seed", "traceback", {}, ("tracks", "generate", "--family", "--seed", "-5", "--out",
+                                                     "{d}/out"), ("--seed", "[0, 2147483647]")),
+    ("tracks_seed_huge", "traceback", {}, ("tracks", "generate", "--seed", "99999999999", "--out", "{d}/out"),
+     ("--seed",)),
+    ("run_factory_raises", "traceback", {"fac.py": "def boom(ctx):\n    raise RuntimeError('no')\n"},
+     ("run", "oval_empty", "--controller", "fac:boom", "--out", "{d}/out"), ("its factory raised RuntimeError",)),
+    ("run_factory_none", "traceback", {"fac.py": "def nothing(ctx):\n    return None\n"},
+     ("run", "oval_empty", "--controller", "fac:nothing", "--out", "{d}/out"), ("returned NoneType",)),
+    ("run_factory_no_act", "traceback", {"fac.py": "class C:\n    name = 'c'\n"
+                                         "    from cosim.control import Requirements\n    requirements = Requirements()\n"
+                                         "    def reset(self, seed=None): pass\ndef noact(ctx):\n    return C()\n"},
+     ("run", "oval_empty", "--controller", "fac:noact", "--out", "{d}/out"), ("lacks name, reset or act",)),
+    ("run_factory_not_callable", "traceback", {"fac.py": "VALUE = 3\n"},
+     ("run", "oval_empty", "--controller", "fac:VALUE", "--out", "{d}/out"), ("not callable",)),
+    ("run_duration_below_step", "traceback", {}, ("run", "oval_empty", "--duration", "1e-9", "--out", "{d}/out"),
+     ("duration_s", "shorter than one step")),
+]
+UNCLEAR_CASES: list[WorkspaceCase] = [
+    ("sweep_key_with_equals", "unclear", {"s.toml": _suite('["tracking"]', '[sweep]\n"ego.speed_mps=1,ego.start_s_m"'
+                                                         ' = [2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep.ego.speed_mps=1,ego.start_s_m", "one field path")),
+    ("sweep_key_with_at", "unclear", {"s.toml": _suite('["tracking"]', '[sweep]\n"ego.speed_mps@x" = [2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("one field path",)),
+    ("sweep_key_no_section", "unclear", {"s.toml": _suite('["tracking"]', '[sweep]\nspeed = [2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep.speed",)),
+    ("search_resume_without_study", "unclear", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                                   "--resume", "--out", "{d}/out"), ("--resume", "no study to resume")),
+    ("tune_resume_without_study", "unclear", {}, ("tune", "smoke", "--resume", "--out", "{d}/out"),
+     ("--resume", "no study to resume")),
+    ("search_resume_unrelated_sqlite", "unclear", {}, ("search", S_VARIED, "--controller", "tracking", "--budget",
+                                                      "2", "--resume", "--out", "{d}/out"),
+     ("study.db", "without Optuna's tables")),
+    ("tune_resume_unrelated_sqlite", "unclear", {}, ("tune", "smoke", "--resume", "--out", "{d}/out"),
+     ("study.db", "without Optuna's tables")),
+    ("search_over_existing_study", "unclear", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                                  "--out", "{d}/out"), ("holds a study already", "--resume")),
+]
+# cases whose folder needs more than text files: id -> a function of the case's folder, run before the CLI
+SETUP: dict[str, Callable[[Path], None]] = {}
+
+
+def _unrelated_sqlite(folder: Path) -> None:
+    import sqlite3
+
+    (folder / "out").mkdir()
+    con = sqlite3.connect(folder / "out" / "study.db")
+    con.execute("CREATE TABLE notes (text)")
+    con.commit()
+    con.close()
+
+
+for _key in ("search_resume_unrelated_sqlite", "tune_resume_unrelated_sqlite", "search_over_existing_study"):
+    SETUP[_key] = _unrelated_sqlite
+WORKSPACE_CASES: list[WorkspaceCase] = [*SECURITY_CASES, *NAME_CASES, *SIZE_CASES, *NONFINITE_CASES,
+                                        *TRACEBACK_CASES, *UNCLEAR_CASES]
 
 
 def _lay_out(folder: Path, files: dict[str, str]) -> None:
@@ -434,6 +566,8 @@ def workspace_results(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tup
         folder = tmp / key
         folder.mkdir()
         _lay_out(folder, files)
+        if key in SETUP:
+            SETUP[key](folder)
         jobs[key] = (folder, tuple(a.replace("{d}", str(folder)) for a in args))
     with ThreadPoolExecutor(max_workers=4) as pool:
         futures = {k: pool.submit(_cli_in, folder, *args) for k, (folder, args) in jobs.items()}
@@ -447,7 +581,19 @@ def test_workspace_case_is_one_clear_line(workspace_results: dict, key: str, cls
     res, folder = workspace_results[key]
     _assert_one_line_error(res, words)
     assert not (folder / "PWNED").exists(), f"a data file ran code: {(folder / 'PWNED').read_text()}"
-    _assert_nothing_written(folder / "out")
+    out = folder / "out"
+    if key in SETUP or any(f.startswith("out/") for f in files):  # only what the case laid out is there
+        assert sorted(p.relative_to(out) for p in out.rglob("*")) == sorted(
+            p.relative_to(out) for p in out.rglob("*") if (p.name == "study.db" or p.parent.name == "study.db")), \
+            sorted(out.rglob("*"))
+    else:
+        _assert_nothing_written(out)
+    if SETUP.get(key) is _unrelated_sqlite:  # nobody's tables were written into another program's database
+        import sqlite3
+
+        con = sqlite3.connect(out / "study.db")
+        assert [r[0] for r in con.execute("SELECT name FROM sqlite_master")] == ["notes"]
+        con.close()
 
 
 def test_module_factory_stays_a_command_line_choice(tmp_path: Path) -> None:
