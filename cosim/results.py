@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -67,7 +68,13 @@ def mean_ci95(values: pd.Series | np.ndarray) -> tuple[float, float, int]:
 
 def per_run_metrics(summary: pd.DataFrame) -> pd.DataFrame:
     """The per-run values that are aggregated (one row per summary row, a column per aggregated metric)."""
-    return pd.DataFrame({m.name: m.run_values(summary) for m in aggregated()}, index=summary.index)
+    def values(m: Any) -> pd.Series:
+        try:
+            return m.run_values(summary)
+        except KeyError:  # a column no run has (e.g. every run refused before it started): no values
+            return pd.Series(np.nan, index=summary.index)
+
+    return pd.DataFrame({m.name: values(m) for m in aggregated()}, index=summary.index)
 
 
 def aggregate(summary: pd.DataFrame) -> pd.DataFrame:

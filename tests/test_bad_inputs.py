@@ -9,13 +9,16 @@ contain. The commands run concurrently once per module (each start of the CLI im
 
 from __future__ import annotations
 
+import math
 import os
+import shutil
 import subprocess
 import sys
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import torch
 
@@ -624,3 +627,201 @@ def test_restricted_registry_imports_nothing_it_was_not_given(tmp_path: Path, mo
     src = registry.ControllerSource("helper_r3", str(tmp_path), "helper_r3:make")  # a command-line job carries it
     src.load()
     assert registry.resolve("helper_r3:make") is not None and (tmp_path / "PWNED").exists()
+
+
+# ------------------------------------------------------------------ report on damaged batch folders
+def _damage(kind: str, d: Path) -> None:
+    """Damage a copy ``d`` of a finished two-run batch folder in one way."""
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    run0 = sorted((d / "runs").iterdir())[0]
+    if kind == "summary_garbage":
+        (d / "summary.parquet").write_text("garbage\n")
+    elif kind == "summary_truncated":
+        (d / "summary.parquet").write_bytes((d / "summary.parquet").read_bytes()[:300])
+    elif kind == "trace_truncated":
+        (run0 / "trace.parquet").write_bytes((run0 / "trace.parquet").read_bytes()[:500])
+    elif kind == "run_summary_corrupt":
+        (d / "summary.parquet").unlink()  # the report falls back to the runs' own summaries
+        (run0 / "summary.parquet").write_bytes(b"PAR1" + b"\0" * 64 + b"PAR1")
+    elif kind == "summary_symlink":
+        (d / "summary.parquet").unlink()
+        (d / "summary.parquet").symlink_to("/etc/hostname")
+    elif kind == "plots_is_a_file":
+        shutil.rmtree(d / "plots", ignore_errors=True)
+        (d / "plots").write_text("not a folder\n")
+    elif kind == "report_md_is_a_folder":
+        (d / "report.md").unlink()
+        (d / "report.md").mkdir()
+    elif kind == "trace_bomb":  # 60 million zeros: 0.3 MB on disk, 480 MB in memory
+        pq.write_table(pa.table({"x": np.zeros(60_000_000)}), run0 / "trace.parquet", compression="zstd")
+    elif kind == "summary_not_a_summary":
+        pd.DataFrame({"a": [1, 2]}).to_parquet(d / "summary.parquet")
+
+
+REPORT_CASES: list[tuple[str, tuple[str, ...]]] = [
+    ("summary_garbage", ("summary.parquet", "not a readable Parquet file")),
+    ("summary_truncated", ("summary.parquet", "corrupt or truncated")),
+    ("trace_truncated", ("trace.parquet", "not a readable Parquet file")),
+    ("run_summary_corrupt", ("summary.parquet", "not a readable Parquet file")),
+    ("summary_symlink", ("summary.parquet", "is a symlink")),
+    ("plots_is_a_file", ("plots", "cannot be written")),
+    ("report_md_is_a_folder", ("report.md", "is a directory")),
+    ("trace_bomb", ("trace.parquet", "60000000 rows", "more than the reader's bound")),
+    ("summary_not_a_summary", ("not a batch summary",)),
+]
+
+
+@pytest.fixture(scope="module")
+def small_batch(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A finished batch of two short runs (the real CLI), copied by the tests that damage it."""
+    out = tmp_path_factory.mktemp("small_batch") / "b"
+    res = _cli("batch", "oval_empty", "--controllers", "tracking", "--seeds", "0-1", "--duration", "2",
+               "--workers", "1", "--no-progress", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    return out
+
+
+@pytest.fixture(scope="module")
+def report_results(small_batch: Path, tmp_path_factory: pytest.TempPathFactory) -> dict:
+    tmp = tmp_path_factory.mktemp("reports")
+    folders = {}
+    for kind, _words in REPORT_CASES:
+        d = tmp / kind
+        shutil.copytree(small_batch, d, symlinks=True)
+        _damage(kind, d)
+        folders[kind] = d
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        futures = {k: pool.submit(_cli, "report", str(d)) for k, d in folders.items()}
+        return {k: f.result() for k, f in futures.items()}
+
+
+@pytest.mark.parametrize(("kind", "words"), REPORT_CASES, ids=[c[0] for c in REPORT_CASES])
+def test_report_on_a_damaged_folder_is_one_line(report_results: dict, kind: str, words: tuple[str, ...]) -> None:
+    _assert_one_line_error(report_results[kind], words)
+
+
+def test_report_counts_a_run_listed_twice_once_and_survives_inf(small_batch: Path, tmp_path: Path) -> None:
+    d = tmp_path / "b"
+    shutil.copytree(small_batch, d)
+    s = pd.read_parquet(d / "summary.parquet")
+    s["lat_dev_max_m"] = [math.inf, -math.inf]
+    pd.concat([s, s], ignore_index=True).to_parquet(d / "summary.parquet")
+    res = _cli("report", str(d))
+    assert res.returncode == 0, res.stderr
+    by = pd.read_csv(d / "by_scenario.csv")
+    assert by["runs"].tolist() == [2]  # not 4
+    assert "2 runs: ok 2" in (d / "report.md").read_text()
+
+
+# ------------------------------------------------------------------ non-finite commands are never ok
+NAN_HELPER = ("from cosim.control import Command, Requirements\n"
+              "class Bad:\n    name = 'bad'\n    requirements = Requirements()\n"
+              "    def __init__(self, steer, accel, after):\n        self.steer, self.accel, self.after, self.n = steer, accel, after, 0\n"
+              "    def reset(self, seed=None):\n        self.n = 0\n"
+              "    def act(self, sensors):\n        self.n += 1\n"
+              "        return Command(self.steer, self.accel, {}) if self.n > self.after else Command(0.0, 0.1, {})\n"
+              "def nan_steer(ctx):\n    return Bad(float('nan'), 0.0, 5)\n"
+              "def inf_accel(ctx):\n    return Bad(0.0, float('inf'), 0)\n"
+              "def no_command(ctx):\n    b = Bad(0.0, 0.0, 0)\n    b.act = lambda s: None\n    return b\n")
+
+
+@pytest.mark.parametrize(("factory", "words"), [("nan_steer", ("step 5", "steer = nan")),
+                                                 ("inf_accel", ("step 0", "accel = inf")),
+                                                 ("no_command", ("NoneType, not a cosim.control.Command",))])
+def test_run_with_a_non_finite_command_is_invalid(tmp_path: Path, factory: str, words: tuple[str, ...]) -> None:
+    (tmp_path / "bad.py").write_text(NAN_HELPER)
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", f"bad:{factory}", "--duration", "3",
+                  "--out", str(tmp_path / "out"))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    line = res.stderr.strip().splitlines()[-1]
+    assert line.startswith("cosim: error: --controller: ") and "status invalid" in line, line
+    assert all(w in line for w in words), line
+    s = pd.read_parquet(tmp_path / "out" / "summary.parquet").iloc[0]
+    assert s["status"] == "invalid" and all(w in s["error"] for w in words)
+    assert int(s["steps"]) == len(pd.read_parquet(tmp_path / "out" / "trace.parquet"))  # the steps before it
+
+
+def test_batch_records_non_finite_commands_as_invalid(tmp_path: Path) -> None:
+    (tmp_path / "bad.py").write_text(NAN_HELPER)
+    out = tmp_path / "out"
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "bad:nan_steer,tracking", "--duration", "2",
+                  "--workers", "1", "--no-progress", "--out", str(out))
+    assert res.returncode == 1, res.stderr
+    assert "1 run(s) invalid" in res.stderr and "Traceback" not in res.stderr, res.stderr
+    s = pd.read_parquet(out / "summary.parquet").set_index("controller")
+    assert s.loc["bad:nan_steer", "status"] == "invalid" and "steer = nan" in s.loc["bad:nan_steer", "error"]
+    assert s.loc["tracking", "status"] == "ok"
+    by = pd.read_csv(out / "by_scenario.csv").set_index("controller")
+    means = [c for c in by.columns if c.endswith("_mean")]
+    assert by.loc["bad:nan_steer", "invalid_runs"] == 1 and by.loc["bad:nan_steer", means].isna().all()
+    assert by.loc["tracking", means].notna().any()
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "bad:nan_steer,tracking", "--duration", "2",
+                  "--workers", "1", "--no-progress", "--out", str(out), "--resume")
+    assert "rerunning" not in res.stderr  # an invalid run is deterministic: kept
+
+
+def test_a_factory_that_raises_is_an_error_run_in_a_batch(tmp_path: Path) -> None:
+    (tmp_path / "fac.py").write_text("def boom(ctx):\n    raise RuntimeError('no such thing')\n")
+    out = tmp_path / "out"
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "fac:boom", "--duration", "1", "--workers", "1",
+                  "--no-progress", "--out", str(out))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    s = pd.read_parquet(out / "summary.parquet").iloc[0]
+    assert s["status"] == "error" and "its factory raised RuntimeError: no such thing" in s["error"]
+
+
+def test_run_timeout_stops_a_controller_that_hangs(tmp_path: Path) -> None:
+    (tmp_path / "slow.py").write_text(NAN_HELPER + "import time\ndef hang(ctx):\n    b = Bad(0.0, 0.0, 0)\n"
+                                      "    b.act = lambda s: time.sleep(3600)\n    return b\n")
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", "slow:hang", "--timeout", "2",
+                  "--out", str(tmp_path / "out"))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert res.stderr.strip().splitlines()[-1].startswith("cosim: error: --timeout: the run did not finish within 2 s")
+    assert not any((tmp_path / "out").iterdir())
+
+
+# ------------------------------------------------------------------ names used as paths
+def test_controllers_agreeing_in_60_characters_get_their_own_run_folders(tmp_path: Path) -> None:
+    long = "a_module_whose_name_is_long_enough_to_fill_the_sixty_characters_of_a_slug"
+    (tmp_path / f"{long}.py").write_text("from cosim.registry import SumoDriver\n"
+                                         "def make_one(ctx):\n    return SumoDriver()\n"
+                                         "def make_two(ctx):\n    return SumoDriver()\n")
+    names = f"{long}:make_one,{long}:make_two"
+    out = tmp_path / "out"
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", names, "--duration", "1", "--workers", "1",
+                  "--no-progress", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert len(list((out / "runs").iterdir())) == 2
+    s = pd.read_parquet(out / "summary.parquet")
+    assert sorted(s["controller"]) == sorted(names.split(",")) and s["run_id"].nunique() == 2
+
+
+def test_run_ids_of_names_that_fit_are_kept() -> None:
+    from cosim.batch import Job
+
+    assert Job("oval_empty", "tracking", 3).run_id.endswith("__tracking__s3")  # as earlier versions named them
+    a, b = Job("oval_empty", "x" * 70 + ":a", 0).run_id, Job("oval_empty", "x" * 70 + ":b", 0).run_id
+    c = Job("oval_empty", "x" * 70 + "_a", 0).run_id
+    assert len({a, b, c}) == 3 and all(len(i) < 160 for i in (a, b, c))
+
+
+def test_a_preset_cannot_shadow_a_built_in(tmp_path: Path) -> None:
+    (tmp_path / "fusion.toml").write_text('name = "fusion"\n[params]\n')
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli", "run", "oval_empty", "--controller", "fusion",
+                           "--duration", "1", "--out", str(tmp_path / "out")], capture_output=True, text=True,
+                          env={**os.environ, "COSIM_PRESETS": str(tmp_path)}, timeout=120, check=False)
+    _assert_one_line_error(proc, (str(tmp_path / "fusion.toml"), "name", "'fusion' is a built-in controller"))
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_second_batch_with_other_seeds_says_what_it_leaves_out(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    args = ("batch", "oval_empty", "--controllers", "tracking", "--duration", "1", "--workers", "1", "--no-progress",
+            "--no-report", "--out", str(out))
+    assert _cli(*args, "--seeds", "0").returncode == 0
+    res = _cli(*args, "--seeds", "1")
+    assert res.returncode == 0, res.stderr
+    assert "1 run folder(s)" in res.stderr and "of another batch" in res.stderr and "__s0" in res.stderr
