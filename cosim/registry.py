@@ -149,9 +149,8 @@ def is_data_name(name: str) -> bool:
 def check_data_name(name: str) -> None:
     """UnknownController unless ``name`` is one a data file may name (:func:`is_data_name`); imports nothing."""
     if not is_data_name(name):
-        kind = "imports code" if ":" in name else "is not a registered controller, preset or entry point"
-        raise UnknownController(f"controller {name!r} {kind}: {DATA_NAME_RULE}; known: "
-                                f"{', '.join(controller_names())}")
+        what = f"controller {name!r} imports code" if ":" in name else f"unknown controller {name!r}"
+        raise UnknownController(f"{what}: {DATA_NAME_RULE}; known: {', '.join(controller_names())}")
 
 
 def register(name: str, description: str) -> Callable[[Factory], Factory]:

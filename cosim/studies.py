@@ -44,7 +44,7 @@ def check_study_folder(out: Path, db: Path, *, resume: bool, own: str | None) ->
     and resuming a file that is not an Optuna study or whose study is not ``own`` (None: any single study)."""
     if not resume:
         if db.exists():
-            raise ScenarioError(out, "--out", f"holds a study already ({db}); give --resume to continue it")
+            raise ScenarioError(out, "--out", f"holds a study already ({db}); pass --resume to continue it")
         return
     if not db.exists():
         raise ScenarioError(out, "--resume", f"no study to resume here (no {db.name}); run without --resume "

@@ -272,12 +272,13 @@ def _make_nan_every_third(ctx: ControllerContext) -> NanEveryThird:
     return NanEveryThird()
 
 
-def test_run_episode_trace_counts_invalid_commands() -> None:
+def test_run_episode_stops_at_the_first_invalid_command() -> None:
+    """A NaN / inf command is never driven on as if fine (issue 25): the run stops there, status invalid."""
     res = run_episode(_scenario(duration_s=3.0), "test_nan_every_third", seed=0)
     tr = res.trace
-    assert len(tr) == 30
-    assert res.summary["status"] == "ok"
-    assert int(tr["invalid_input"].sum()) == 10 == int(tr["emitted_bad"].sum())
-    assert (tr["invalid_input"] == (tr["emitted_bad"] == 1.0)).all()
+    assert len(tr) == 2  # the third command is the first NaN one
+    assert res.summary["status"] == "invalid"
+    assert "step 2" in res.summary["error"] and "steer = nan" in res.summary["error"]
+    assert int(tr["emitted_bad"].sum()) == 0 == int(tr["invalid_input"].sum())
     for col in ("x", "y", "yaw", "speed", "steer", "accel", "track_pos"):
         assert np.isfinite(tr[col].to_numpy(dtype=float)).all(), col
