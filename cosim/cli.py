@@ -165,7 +165,7 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="how to talk to SUMO: libsumo (in process, fast) or traci (a socket); --backend is the old "
                         "name of this option")
     p.add_argument("--gui", action="store_true", help="watch in sumo-gui (through TraCI)")
-    p.add_argument("--timeout", type=cliargs.nonneg_float, default=RUN_TIMEOUT_S,
+    p.add_argument("--timeout", type=cliargs.timeout, default=RUN_TIMEOUT_S,
                    help=f"wall-clock limit of the run [s] (default {RUN_TIMEOUT_S:g}, as cosim batch; 0 = none)")
     p.set_defaults(func=cmd_run)
 

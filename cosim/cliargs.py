@@ -71,6 +71,14 @@ def duration(text: str) -> float:
     return v
 
 
+MAX_TIMEOUT_S = 1e8  # longest wall-clock limit of a run [s] (3 years; 0 = none)
+
+
+def timeout(text: str) -> float:
+    """A per-run wall-clock limit [s]: in [0, :data:`MAX_TIMEOUT_S`], 0 = none."""
+    return float(_bounded(text, float, 0.0, MAX_TIMEOUT_S))
+
+
 def positive_int(text: str) -> int:
     """An integer >= 1."""
     return int(_bounded(text, int, 1))

@@ -325,7 +325,7 @@ def add_batch_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, default=None, help="output folder (default: runs/<suite>)")
     p.add_argument("--resume", action="store_true",
                    help="keep runs already finished in the output folder with the same inputs; rerun the rest")
-    p.add_argument("--timeout", type=cliargs.nonneg_float, default=DEFAULT_TIMEOUT_S,
+    p.add_argument("--timeout", type=cliargs.timeout, default=DEFAULT_TIMEOUT_S,
                    help=f"per-run timeout [s] (default {DEFAULT_TIMEOUT_S:g}; 0 = none)")
     p.add_argument("--backend", choices=list(BACKENDS), default="local", help="where the runs execute")
     p.add_argument("--address", default=None, help="Ray cluster address (default: a local Ray instance)")

@@ -49,11 +49,11 @@ from cosim.scenario.schema import (
     TrafficSpec,
     VehicleOverrides,
 )
-from cosim.scenario.sumo_options import SUMO_ALLOWED_OPTIONS, check_sumo_options
+from cosim.scenario.sumo_options import SUMO_ALLOWED_OPTIONS, SUMO_OPTION_BOUNDS, check_sumo_options
 
 __all__ = [
     "BOUND_METRICS", "MAX_DURATION_S", "MAX_SPEED_MPS", "MAX_TOML_BYTES", "MIN_BACKGROUND_SPACING_M",
-    "NAME_PATTERN", "SCENARIO_DIR", "SUMO_ALLOWED_OPTIONS",
+    "NAME_PATTERN", "SCENARIO_DIR", "SUMO_ALLOWED_OPTIONS", "SUMO_OPTION_BOUNDS",
     "Bounds", "EgoSpec", "EventSpec", "FiniteFloat", "NamedVehicle", "NonNegFloat", "PosFloat", "Scenario",
     "ScenarioError", "Speed", "SumoSpec", "Time", "TrafficSpec", "VehicleOverrides",
     "background_lane_counts", "batch_bound_violations", "bound_violations", "check_against_track", "check_bounds", "check_sumo_options",
