@@ -258,6 +258,9 @@ class _Search:
         found = self.out / "found" / f"{self.nominal.name}_t{number:05d}_{slug(cfg.controller)}.toml"
         text = self.trial_file(number).read_text()
         bounds = tomli_w.dumps({"bounds": {cfg.controller: _bounds_broken(cfg.objective, self.threshold)}})
+        if ":" in cfg.controller:  # a data file never names code: the bounds stay a comment for module:factory
+            bounds = "".join(f"# {line}\n" for line in bounds.splitlines()) + (
+                f"# (run it with: cosim batch FILE --controllers {cfg.controller})\n")
         write_atomic(found, f"# found by cosim search ({cfg.sampler}, objective {cfg.objective}): {cfg.controller} "
                      f"fails here, {cfg.objective} = {value:.3f}\n" + text.split("\n[bounds", 1)[0].rstrip()
                      + "\n\n# what the controller should achieve here (it did not when this was found)\n" + bounds)

@@ -124,6 +124,9 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     ("track_blank.toml", "track", ("is empty",), False),
     ("loop_edges_twice.toml", "loop_edges", ("edge 'e' is listed twice",), True),
     ("loop_edges_empty.toml", "loop_edges", ("is empty",), False),
+    # issue 25, security: a scenario is data, its [bounds.NAME] never names code
+    ("bounds_module_factory.toml", "bounds", ("'helper:make'", "imports code", "command-line choice"), True),
+    ("bounds_stdlib_factory.toml", "bounds", ("'os:system'", "imports code"), False),
 ]
 # paths that are not corpus files: (path relative to tests/, field, reason words)
 PATH_CASES: list[tuple[str, str, tuple[str, ...]]] = [
@@ -401,10 +404,12 @@ SECURITY_CASES: list[WorkspaceCase] = [
     ("suite_stdlib_factory", "security", {"s.toml": _suite('["os:getcwd"]')},
      ("batch", "s.toml", "--out", "{d}/out"), ("'os:getcwd'", "imports code")),
     ("found_bounds_key", "security", {"helper.py": HELPER, "found/a.toml": _found("helper:make")},
-     ("batch", "found", "--out", "{d}/out"), ("a.toml", "bounds.helper:make", "imports code")),
+     ("batch", "found", "--out", "{d}/out"), ("a.toml", "bounds", "'helper:make'", "imports code")),
     ("found_bounds_key_second_file", "security",
      {"helper.py": HELPER, "found/a.toml": _found("tracking"), "found/b.toml": _found("helper:interact")},
-     ("batch", "found", "--out", "{d}/out"), ("b.toml", "bounds.helper:interact")),
+     ("batch", "found", "--out", "{d}/out"), ("b.toml", "bounds", "'helper:interact'")),
+    ("found_bounds_unknown_name", "security", {"found/a.toml": _found("not_installed")},
+     ("batch", "found", "--out", "{d}/out"), ("a.toml", "bounds.not_installed", "unknown controller")),
     ("tune_suite_module_factory", "security", {"helper.py": HELPER, "s.toml": _suite('["helper:make"]')},
      ("tune", "s.toml", "--trials", "1", "--out", "{d}/out"), ("s.toml", "controllers[0]", "imports code")),
     ("tune_validate_module_factory", "security",

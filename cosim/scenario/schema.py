@@ -268,6 +268,17 @@ class Scenario(_Frozen):
             err = exc.errors()[0]
             raise ValueError(f"{_loc(err)}: {_reason(err)}") from None
 
+    @field_validator("bounds")
+    @classmethod
+    def _bounds_name_no_code(cls, v: dict[str, Bounds]) -> dict[str, Bounds]:
+        """A scenario is data: its ``[bounds.NAME]`` may name a controller, never ``module:factory`` code."""
+        for name in v:
+            if ":" in name or not name.strip():
+                raise ValueError(f"{name!r}: a scenario's [bounds.NAME] names a registered controller, a preset "
+                                 "or an entry point; package.module:factory imports code and is a command-line "
+                                 "choice (--controllers)")
+        return v
+
     @field_validator("loop_edges")
     @classmethod
     def _loop_once(cls, v: list[str] | None) -> list[str] | None:
