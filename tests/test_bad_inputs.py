@@ -113,6 +113,7 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     ("sumo_bool_word.toml", "sumo.extra_options", ("'maybe'", "--eager-insert", "true, false"), False),
     ("sumo_sublane_tiny.toml", "sumo.extra_options", ("'0.0001'", "--lateral-resolution", ">= 0.05"), False),
     ("sumo_speeddev_nan.toml", "sumo.extra_options", ("'nan'", "--default.speeddev"), False),
+    ("too_many_steps.toml", "duration_s", ("5e+08 steps", "more than 2000000"), True),
     ("ego_1000m.toml", "ego.vehicle", ("length must be in (0, 30] m", "1000.0"), True),
     ("ego_too_wide.toml", "ego.vehicle", ("width must be in (0, 4] m", "50.0"), False),
     # issue 25, nonsense that used to be accepted: events that never fire, loops nothing can drive
@@ -510,6 +511,8 @@ TRACEBACK_CASES: list[WorkspaceCase] = [
      ("run", "oval_empty", "--controller", "fac:noact", "--out", "{d}/out"), ("lacks name, reset or act",)),
     ("run_factory_not_callable", "traceback", {"fac.py": "VALUE = 3\n"},
      ("run", "oval_empty", "--controller", "fac:VALUE", "--out", "{d}/out"), ("not callable",)),
+    ("run_duration_too_many_steps", "sizes", {}, ("run", "oval_empty", "--duration", "9000000", "--out", "{d}/out"),
+     ("duration_s", "9e+07 steps", "more than 2000000")),
     ("run_duration_below_step", "traceback", {}, ("run", "oval_empty", "--duration", "1e-9", "--out", "{d}/out"),
      ("duration_s", "shorter than one step")),
 ]

@@ -19,6 +19,7 @@ from cosim.trackgen import GeneratedTrack
 MAX_DURATION_S = 1e7  # longest episode or event time accepted [s] (115 days; SUMO's clock ends near 9.2e12 s)
 MAX_SPEED_MPS = 100.0  # fastest speed a scenario may ask for [m/s] (360 km/h)
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.@=,+-]{0,199}$"  # names name folders: no '/', no leading '.'
+MAX_STEPS = 2_000_000  # steps of one episode (duration_s / step_length_s): its trace is kept in memory
 MAX_VEHICLE_SIZE_M = {"length": 30.0, "width": 4.0}  # the largest ego a scenario may state [m] (a road train)
 
 
@@ -324,6 +325,10 @@ class Scenario(_Frozen):
             raise ValueError(
                 f"duration_s: {self.duration_s} s is shorter than one step ({self.step_length_s} s)"
             )
+        if self.duration_s / self.step_length_s > MAX_STEPS:
+            raise ValueError(f"duration_s: {self.duration_s:g} s is {self.duration_s / self.step_length_s:.3g} steps "
+                             f"of {self.step_length_s} s, more than {MAX_STEPS} (a run's trace is kept in memory); "
+                             "shorten it or take a longer step")
         return self
 
     def with_overrides(self, **changes: object) -> Scenario:
