@@ -240,6 +240,19 @@ def safety_section(res: Results, d: Path) -> list[str]:
             _md_table(pd.DataFrame(rows)), ""]
 
 
+def _other_runs_note(d: Path, summary: pd.DataFrame) -> list[str]:
+    """A line naming the run folders of ``runs/`` that the summary leaves out (another batch's, e.g. other
+    seeds into the same --out): the report covers the summary only, and says so."""
+    if "run_id" not in summary.columns or not (d / "runs").is_dir():
+        return []
+    known = set(summary["run_id"].astype(str))
+    other = sorted(p.name for p in (d / "runs").iterdir() if p.is_dir() and p.name not in known)
+    if not other:
+        return []
+    return [f"Not in this report: {len(other)} run folder(s) in `runs/` of another batch (other seeds, controllers "
+            f"or scenarios into the same folder), e.g. `{other[0]}`; give each batch its own `--out`.", ""]
+
+
 def write_report(dir: Path | str) -> Path:
     """Write ``DIR/by_scenario.csv``, ``DIR/report.md`` and ``DIR/plots/*.png`` from the batch's data."""
     d = Path(dir)
@@ -262,6 +275,7 @@ def write_report(dir: Path | str) -> Path:
         "freedom), over the runs that finished (failed runs are counted but not averaged). Data: "
         "`summary.parquet` (one row per run), `by_scenario.csv` (these aggregates), `runs/*/trace.parquet`.",
         "",
+        *_other_runs_note(d, s),
     ]
     comp = plot_comparison(by, plots / "comparison.png")
     if comp:

@@ -150,7 +150,7 @@ ARG_CASES: list[tuple[str, tuple[str, ...], tuple[str, ...]]] = [
     ("batch_seeds_negative", ("batch", "oval_empty", "--controllers", "tracking", "--seeds", "-3"), ("--seeds",)),
     ("batch_zero_workers", ("batch", "oval_empty", "--controllers", "tracking", "--workers", "0"), ("--workers",)),
     ("batch_negative_timeout", ("batch", "oval_empty", "--controllers", "tracking", "--timeout", "-1"),
-     ("--timeout", ">= 0")),
+     ("--timeout", "must be in [0, 1e+08]")),
     ("batch_negative_duration", ("batch", "oval_empty", "--controllers", "tracking", "--duration", "-1"),
      ("--duration",)),
     ("batch_unknown_controller", ("batch", "oval_empty", "--controllers", "tracking,nope"), ("'nope'",)),
@@ -459,7 +459,7 @@ SIZE_CASES: list[WorkspaceCase] = [
      ("--trials", "[1, 10000]")),
     ("tune_workers_zero", "sizes", {}, ("tune", "smoke", "--workers", "0", "--out", "{d}/out"), ("--workers",)),
     ("run_timeout_negative", "sizes", {}, ("run", "oval_empty", "--timeout", "-1", "--out", "{d}/out"),
-     ("--timeout", ">= 0")),
+     ("--timeout", "must be in [0, 1e+08]")),
     ("run_timeout_nan", "sizes", {}, ("run", "oval_empty", "--timeout", "nan", "--out", "{d}/out"),
      ("--timeout", "finite")),
 ]
@@ -833,3 +833,5 @@ def test_a_second_batch_with_other_seeds_says_what_it_leaves_out(tmp_path: Path)
     res = _cli(*args, "--seeds", "1")
     assert res.returncode == 0, res.stderr
     assert "1 run folder(s)" in res.stderr and "of another batch" in res.stderr and "__s0" in res.stderr
+    assert _cli("report", str(out)).returncode == 0
+    assert "Not in this report: 1 run folder(s)" in (out / "report.md").read_text()
