@@ -94,6 +94,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     _print_summary(res.summary)
     if args.out:
         print(f"wrote {Path(args.out) / 'trace.parquet'} and {Path(args.out) / 'summary.parquet'}")
+    if res.summary["status"] == "error" and str(res.summary["error"]).startswith("step "):  # act raised
+        print(f"cosim: error: --controller: {res.summary['error']}; the run stopped there (status error)",
+              file=sys.stderr)
+        return 1
     if res.summary["status"] == "error":  # SUMO refused the scenario mid-run: deterministic, one line
         src = args.scenario
         print(f"cosim: error: {src}: SUMO stopped the run at {res.summary.get('sim_time_s', 0.0):.1f} s: "

@@ -127,7 +127,8 @@ def run_episode(
 
     A SUMO failure mid-run does not raise: the run's status becomes ``error`` with the reason, and the
     steps recorded so far are kept. A command that is not finite (NaN, inf) or not a Command ends the run
-    with status ``invalid``, the reason and the step in ``error``. Bad input (scenario, track, controller name) raises before SUMO starts.
+    with status ``invalid``, the reason and the step in ``error``; a controller whose ``act`` raises ends it
+    with status ``error`` (``step N: the controller ... raised ...``). Bad input (scenario, track, controller name) raises before SUMO starts.
     """
     if isinstance(scenario, Scenario):
         scn = scenario
@@ -152,7 +153,12 @@ def run_episode(
         end = rules.EndTracker(RUN_END, scn.step_length_s)
         avoid.observe(snap)
         for _ in range(n_steps):
-            cmd = ctrl.act(snap.sensors)
+            try:
+                cmd = ctrl.act(snap.sensors)
+            except Exception as exc:  # noqa: BLE001 - the controller's own failure: recorded, deterministic
+                status, error = "error", (f"step {len(rows)}: the controller {controller!r} raised "
+                                          f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}")
+                break
             problem = command_problem(cmd)
             if problem is not None:  # never driven on as if fine: the run stops, status invalid
                 status, error = "invalid", (f"step {len(rows)} (t = {len(rows) * scn.step_length_s:.3g} s): the "

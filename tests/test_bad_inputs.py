@@ -771,6 +771,17 @@ def test_batch_records_non_finite_commands_as_invalid(tmp_path: Path) -> None:
     assert "rerunning" not in res.stderr  # an invalid run is deterministic: kept
 
 
+def test_a_controller_whose_act_raises_is_an_error_run(tmp_path: Path) -> None:
+    (tmp_path / "bad.py").write_text(NAN_HELPER + "def raises(ctx):\n    b = Bad(0.0, 0.0, 0)\n"
+                                     "    def act(s):\n        raise ValueError('bad sensor')\n    b.act = act\n    return b\n")
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", "bad:raises", "--duration", "1",
+                  "--out", str(tmp_path / "out"))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert res.stderr.strip().splitlines()[-1].startswith("cosim: error: --controller: step 0: the controller "
+                                                          "'bad:raises' raised ValueError: bad sensor")
+    assert pd.read_parquet(tmp_path / "out" / "summary.parquet").iloc[0]["status"] == "error"
+
+
 def test_a_factory_that_raises_is_an_error_run_in_a_batch(tmp_path: Path) -> None:
     (tmp_path / "fac.py").write_text("def boom(ctx):\n    raise RuntimeError('no such thing')\n")
     out = tmp_path / "out"
