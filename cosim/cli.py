@@ -45,8 +45,9 @@ def _print_summary(summary: dict[str, object]) -> None:
         print(df.to_string())
 
 
-class RunTimeout(Exception):
-    """``cosim run`` went past ``--timeout``."""
+class RunTimeout(BaseException):
+    """``cosim run`` went past ``--timeout`` (a BaseException, as KeyboardInterrupt: no ``except Exception``
+    in a controller or the runner swallows it)."""
 
 
 @contextlib.contextmanager
