@@ -181,6 +181,11 @@ def tune(train: str, validate: str | None, trials: int, out: Path, *, seeds: lis
         print(f"tune: trial {trial.number}: cost {terms['cost']:.2f} (collisions {terms['collisions']:.2f}, "
               f"off-road {terms['offroad_events']:.2f}, speed {terms['speed_mean_mps']:.2f} m/s)", file=sys.stderr)
     preset = out / f"{name}.toml"
+    if not study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,)):
+        from cosim.scenario import ScenarioError
+
+        raise ScenarioError(out / "study.db", "trials", "no trial has a finite cost (every run failed, errored or "
+                            "was invalid): see trials/*.summary.parquet; no preset was written")
     write_atomic(preset, preset_from_study(out, name))
     print(f"tune: best trial {study.best_trial.number}, cost {study.best_value:.3f} -> {preset}", file=sys.stderr)
     if evaluate:
