@@ -27,6 +27,7 @@ import pandas as pd  # noqa: E402
 from cosim.io import write_atomic  # noqa: E402
 from cosim.metrics import NO_TTC, aggregated  # noqa: E402
 from cosim.results import Results, load, write_by_scenario  # noqa: E402
+from cosim.runner import check_writable  # noqa: E402
 from cosim.scenario import batch_bound_violations  # noqa: E402
 
 COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -262,12 +263,25 @@ def vclass_section(res: Results) -> list[str]:
             "", _md_table(t), ""]
 
 
+def _other_runs_note(d: Path, summary: pd.DataFrame) -> list[str]:
+    """A line naming the run folders of ``runs/`` that the summary leaves out (another batch's, e.g. other
+    seeds into the same --out): the report covers the summary only, and says so."""
+    if "run_id" not in summary.columns or not (d / "runs").is_dir():
+        return []
+    known = set(summary["run_id"].astype(str))
+    other = sorted(p.name for p in (d / "runs").iterdir() if p.is_dir() and p.name not in known)
+    if not other:
+        return []
+    return [f"Not in this report: {len(other)} run folder(s) in `runs/` of another batch (other seeds, controllers "
+            f"or scenarios into the same folder), e.g. `{other[0]}`; give each batch its own `--out`.", ""]
+
+
 def write_report(dir: Path | str) -> Path:
     """Write ``DIR/by_scenario.csv``, ``DIR/report.md`` and ``DIR/plots/*.png`` from the batch's data."""
     d = Path(dir)
-    res = load(d, write_csv=True)
     plots = d / "plots"
-    plots.mkdir(exist_ok=True)
+    check_writable(plots)  # a file named plots is one line (OutputError), not a traceback
+    res = load(d, write_csv=True)
     for old in plots.glob("*.png"):
         old.unlink()
     s, by = res.summary, res.by_scenario
@@ -284,6 +298,7 @@ def write_report(dir: Path | str) -> Path:
         "freedom), over the runs that finished (failed runs are counted but not averaged). Data: "
         "`summary.parquet` (one row per run), `by_scenario.csv` (these aggregates), `runs/*/trace.parquet`.",
         "",
+        *_other_runs_note(d, s),
     ]
     comp = plot_comparison(by, plots / "comparison.png")
     if comp:
@@ -316,7 +331,7 @@ def write_report(dir: Path | str) -> Path:
     if broken:
         lines += ["## Broken scenario bounds", "", "Runs that break the `[bounds]` their scenario file states for "
                   "their controller (`cosim.scenario.check_bounds`):", "", *[f"- {b}" for b in broken], ""]
-    failed = s[s["status"].isin(["failed", "error"])]
+    failed = s[s["status"].isin(["failed", "error", "invalid"])]
     if len(failed):
         lines += ["## Failed runs", "",
                   _md_table(failed[["scenario", "controller", "seed", "status", "error"]].assign(

@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Callable
 from typing import NoReturn
 
 MAX_SEED = 2**31 - 1  # SUMO's --seed is a C int
@@ -70,6 +71,14 @@ def duration(text: str) -> float:
     return v
 
 
+MAX_TIMEOUT_S = 1e8  # longest wall-clock limit of a run [s] (3 years; 0 = none)
+
+
+def timeout(text: str) -> float:
+    """A per-run wall-clock limit [s]: in [0, :data:`MAX_TIMEOUT_S`], 0 = none."""
+    return float(_bounded(text, float, 0.0, MAX_TIMEOUT_S))
+
+
 def positive_int(text: str) -> int:
     """An integer >= 1."""
     return int(_bounded(text, int, 1))
@@ -78,6 +87,15 @@ def positive_int(text: str) -> int:
 def nonneg_int(text: str) -> int:
     """An integer >= 0."""
     return int(_bounded(text, int, 0))
+
+
+def count(most: int) -> Callable[[str], int]:
+    """An argument type: an integer in [1, ``most``] (a budget, a number of trials)."""
+    def parse(text: str) -> int:
+        return int(_bounded(text, int, 1, most))
+
+    parse.__name__ = "count"
+    return parse
 
 
 def seed(text: str) -> int:

@@ -12,7 +12,7 @@ Every trace carries its run keys (``scenario``, ``controller``, ``seed`` columns
 (``DataFrame.attrs["units"]``, from :data:`TRACE_UNITS`).
 
 Aggregates are over seeds, per (scenario, controller), over the runs that finished (status other than
-``failed``). Each aggregated metric of the registry (:mod:`cosim.metrics`) has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
+``failed``, and other than ``invalid``: a run stopped at a controller's non-finite command). Each aggregated metric of the registry (:mod:`cosim.metrics`) has ``<metric>_mean`` and ``<metric>_ci95``: the half-width of the 95% confidence
 interval of the mean from Student's t distribution (``scipy.stats.t``, n-1 degrees of freedom, the sample
 standard deviation); NaN with fewer than two runs. The share of runs with a collision uses the same t
 interval on the 0/1 indicator (for small n a Wilson interval would be tighter near 0 and 1).
@@ -23,11 +23,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from cosim.metrics import aggregated
+from cosim.scenario import ScenarioError
 
 TRACE_UNITS: dict[str, str] = {
     "time": "s", "x": "m", "y": "m", "yaw": "rad", "speed": "m/s", "vx": "m/s", "vy": "m/s", "s": "m",
@@ -66,7 +68,13 @@ def mean_ci95(values: pd.Series | np.ndarray) -> tuple[float, float, int]:
 
 def per_run_metrics(summary: pd.DataFrame) -> pd.DataFrame:
     """The per-run values that are aggregated (one row per summary row, a column per aggregated metric)."""
-    return pd.DataFrame({m.name: m.run_values(summary) for m in aggregated()}, index=summary.index)
+    def values(m: Any) -> pd.Series:
+        try:
+            return m.run_values(summary)
+        except KeyError:  # a column no run has (e.g. every run refused before it started): no values
+            return pd.Series(np.nan, index=summary.index)
+
+    return pd.DataFrame({m.name: values(m) for m in aggregated()}, index=summary.index)
 
 
 def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
@@ -76,7 +84,7 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     a vehicle closing in has no TTC); ``*_n`` columns are not kept, except ``min_ttc_s_runs``.
     """
     names = [m.name for m in aggregated()]  # the metrics registry (cosim.metrics)
-    cols = ["scenario", "controller", "runs", "failed_runs", "error_runs", "seeds"]
+    cols = ["scenario", "controller", "runs", "failed_runs", "error_runs", "invalid_runs", "seeds"]
     for m in names:
         cols += [f"{m}_mean", f"{m}_ci95"]
     cols.append("min_ttc_s_runs")
@@ -86,10 +94,12 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     per_run = per_run_metrics(summary)
     for (scn, ctrl), g in summary.groupby(["scenario", "controller"], sort=False):
         done = g["status"] != "failed"
-        pr = per_run.loc[g.index[done.to_numpy()]]
+        valid = done & (g["status"] != "invalid")  # a run stopped at a non-finite command measures nothing
+        pr = per_run.loc[g.index[valid.to_numpy()]]
         row: dict[str, object] = {
             "scenario": scn, "controller": ctrl, "runs": len(g), "failed_runs": int((~done).sum()),
-            "error_runs": int((g["status"] == "error").sum()), "seeds": int(g["seed"].nunique()),
+            "error_runs": int((g["status"] == "error").sum()), "invalid_runs": int((g["status"] == "invalid").sum()),
+            "seeds": int(g["seed"].nunique()),
         }
         for m in names:
             mean, ci, n = mean_ci95(pr[m])
@@ -100,10 +110,41 @@ def aggregate(summary: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=cols)
 
 
-def _read_parquet(path: Path) -> pd.DataFrame:
-    """Read by an open handle: a folder named like ``exp:1`` is a path, not a URL."""
-    with open(path, "rb") as f:
-        return pd.read_parquet(f)
+MAX_PARQUET_ROWS = 50_000_000  # rows of one result file the reader accepts (a 1e7 s run at 0.2 s steps)
+MAX_PARQUET_BYTES = 2**30  # its uncompressed size by the file's metadata [bytes]: a decompression bomb is refused
+
+
+class ResultsError(ScenarioError):
+    """A result file of a batch folder cannot be read: "file: (file): reason" (the CLI prints one line)."""
+
+
+def _read_parquet(path: Path, columns: list[str] | None = None) -> pd.DataFrame:
+    """Read a result file by an open handle (a folder named like ``exp:1`` is a path, not a URL), after
+    checking it: a regular file, not a symlink, whose metadata states at most :data:`MAX_PARQUET_ROWS` rows
+    and :data:`MAX_PARQUET_BYTES` uncompressed bytes; anything unreadable raises :class:`ResultsError`."""
+    import pyarrow.parquet as pq
+
+    def bad(reason: str) -> ResultsError:
+        return ResultsError(path, "(file)", f"{reason}; rerun that run (cosim batch --resume reruns it) or remove it")
+
+    if path.is_symlink():
+        raise bad("is a symlink; a batch folder's result files are its own")
+    try:
+        with open(path, "rb") as f:
+            meta = pq.ParquetFile(f).metadata
+            rows = int(meta.num_rows)
+            stated = sum(meta.row_group(i).column(j).total_uncompressed_size
+                         for i in range(meta.num_row_groups) for j in range(meta.num_columns))
+            size = max(stated, rows * max(meta.num_columns, 1) * 8)  # decoded: at least 8 bytes a cell
+            if rows > MAX_PARQUET_ROWS or size > MAX_PARQUET_BYTES:
+                raise bad(f"holds {rows} rows, {size / 2**20:.0f} MiB uncompressed: more than the reader's bound "
+                          f"({MAX_PARQUET_ROWS} rows, {MAX_PARQUET_BYTES / 2**20:.0f} MiB)")
+            f.seek(0)
+            return pd.read_parquet(f, columns=columns)
+    except ResultsError:
+        raise
+    except (OSError, ValueError, TypeError, KeyError, IndexError, MemoryError) as exc:
+        raise bad(f"is not a readable Parquet file (corrupt or truncated: {' '.join(str(exc).split())[:160]})") from None
 
 
 def run_path(dir: Path | str, scenario: str, controller: str, seed: int,
@@ -134,12 +175,23 @@ def run_path(dir: Path | str, scenario: str, controller: str, seed: int,
 def read_summary(dir: Path | str) -> pd.DataFrame:
     """``DIR/summary.parquet``, or the per-run summaries when the batch did not get to write it."""
     d = Path(dir)
-    if (d / "summary.parquet").is_file():
-        return _read_parquet(d / "summary.parquet")
+    if (d / "summary.parquet").is_file() or (d / "summary.parquet").is_symlink():
+        return _unique_runs(_read_parquet(d / "summary.parquet"))
     frames = [_read_parquet(p) for p in sorted((d / "runs").glob("*/summary.parquet"))]
     if not frames:
         raise FileNotFoundError(f"{d}: no batch results (summary.parquet or runs/*/summary.parquet)")
-    return pd.concat(frames, ignore_index=True)
+    return _unique_runs(pd.concat(frames, ignore_index=True))
+
+
+def _unique_runs(summary: pd.DataFrame) -> pd.DataFrame:
+    """One row per run (the last of a run that appears twice, e.g. a summary concatenated by hand), with
+    the run keys every aggregate needs; a summary without them raises ResultsError."""
+    missing = [c for c in (*RUN_KEYS, "status") if c not in summary.columns]
+    if missing:
+        raise ResultsError("summary.parquet", "(columns)", f"not a batch summary: no {', '.join(missing)}")
+    key = ["run_id"] if "run_id" in summary.columns else [*RUN_KEYS, *(
+        ["scenario_file"] if "scenario_file" in summary.columns else [])]
+    return summary.drop_duplicates(subset=key, keep="last").reset_index(drop=True)
 
 
 @dataclass(frozen=True)

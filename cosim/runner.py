@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import os
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, cast
@@ -19,7 +20,8 @@ from libsumo import TraCIException
 
 from cosim import rules
 from cosim.avoidability import AvoidabilityMonitor
-from cosim.collisions import collision_columns, collisions_by_vclass
+from cosim.collisions import CollisionEvent, collision_columns, collisions_by_vclass
+from cosim.control import command_problem
 from cosim.dynamics import VehicleParams
 from cosim.io import atomic_path
 from cosim.metrics import summarize
@@ -80,6 +82,23 @@ def check_writable(out: Path) -> None:
         raise OutputError(f"{out}: results cannot be written there: {exc.strerror or exc}") from None
 
 
+def check_output_file(path: Path) -> None:
+    """OutputError unless ``path`` may be replaced by a regular file: a folder, a device (``/dev/full``), a
+    pipe or a socket is never replaced by an atomic write."""
+    import stat
+
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot be written: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(mode):
+        raise OutputError(f"{path}: is a directory; give a file name (e.g. {path / 'frozen.toml'})")
+    if not stat.S_ISREG(mode):
+        raise OutputError(f"{path}: is not a regular file (a device, pipe or socket); give a file name")
+
+
 def write_parquet_atomic(df: pd.DataFrame, path: Path) -> None:
     """Write a DataFrame to Parquet via a temporary file and ``os.replace`` (no half-written files)."""
     with atomic_path(path) as tmp:
@@ -109,18 +128,13 @@ def run_episode(
     """Drive one episode to its time limit (or until the ego is lost) and summarise it.
 
     A SUMO failure mid-run does not raise: the run's status becomes ``error`` with the reason, and the
-    steps recorded so far are kept. Bad input (scenario, track, controller name) raises before SUMO starts.
+    steps recorded so far are kept. A command that is not finite (NaN, inf) or not a Command ends the run
+    with status ``invalid``, the reason and the step in ``error``; a controller whose ``act`` raises ends it
+    with status ``error`` (``step N: the controller ... raised ...``). Bad input (scenario, track, controller name) raises before SUMO starts.
     """
-    if isinstance(scenario, Scenario):
-        scn = scenario
-        seed = scn.seed if seed is None else seed
-    else:  # the run's seed also samples the scenario's distributions (cosim.variation)
-        seed = load_scenario(scenario).seed if seed is None else seed
-        scn = load_scenario(scenario, seed=seed)
+    scn, seed = _episode_scenario(scenario, seed, duration_s)
     if out is not None:
         check_writable(Path(out))  # before the run, not after it
-    if duration_s is not None:
-        scn = scn.with_overrides(duration_s=duration_s)
     t0 = time.perf_counter()
     ctrl = make_controller(controller, controller_context(scn, policy_path))
     world = World(scn, seed=seed, requirements=ctrl.requirements, sumo_api=sumo_api, gui=gui)
@@ -134,7 +148,17 @@ def run_episode(
         end = rules.EndTracker(RUN_END, scn.step_length_s)
         avoid.observe(snap)
         for _ in range(n_steps):
-            cmd = ctrl.act(snap.sensors)
+            try:
+                cmd = ctrl.act(snap.sensors)
+            except Exception as exc:  # noqa: BLE001 - the controller's own failure: recorded, deterministic
+                status, error = "error", (f"step {len(rows)}: the controller {controller!r} raised "
+                                          f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}")
+                break
+            problem = command_problem(cmd)
+            if problem is not None:  # never driven on as if fine: the run stops, status invalid
+                status, error = "invalid", (f"step {len(rows)} (t = {len(rows) * scn.step_length_s:.3g} s): the "
+                                            f"controller {controller!r} returned {problem}")
+                break
             snap = world.step(cmd.steer, cmd.accel)
             avoid.observe(snap)
             rows.append(_row(snap, cmd.components))
@@ -157,23 +181,37 @@ def run_episode(
     summary.update(avoid.columns())
     summary.update(param_columns(scn.params))
     trace.attrs.update(scenario=scn.name, seed=int(seed), params=dict(scn.params))  # Parquet metadata
-    collisions = pd.DataFrame(
-        [
-            {"partner": c.partner, "time_s": c.time_s, "steps": c.steps, "rel_speed_mps": c.rel_speed_mps,
-             "contact_type": c.contact_type, "sumo_confirmed": c.sumo_confirmed, "other_vclass": c.other_vclass,
-             "other_length_m": c.other_length_m, "other_width_m": c.other_width_m}
-            for c in mon.collisions
-        ],
-        columns=["partner", "time_s", "steps", "rel_speed_mps", "contact_type", "sumo_confirmed", "other_vclass",
-                 "other_length_m", "other_width_m"],
-    )
-    result = EpisodeResult(trace, summary, collisions)
+    result = EpisodeResult(trace, summary, collisions_frame(mon.collisions))
     if out is not None:
         try:
             write_result(result, Path(out))
         except OSError as exc:
             raise OutputError(f"writing the results to {out} failed: {exc}") from None
     return result
+
+
+def _episode_scenario(scenario: Scenario | str | Path, seed: int | None,
+                      duration_s: float | None) -> tuple[Scenario, int]:
+    """The scenario of a run and its seed (default: the scenario's), which also samples its distributions."""
+    if isinstance(scenario, Scenario):
+        scn = scenario
+        seed = scn.seed if seed is None else seed
+    else:  # the run's seed also samples the scenario's distributions (cosim.variation)
+        seed = load_scenario(scenario).seed if seed is None else seed
+        scn = load_scenario(scenario, seed=seed)
+    if duration_s is not None:
+        scn = scn.with_overrides(duration_s=duration_s)
+    return scn, int(seed)
+
+
+COLLISION_COLUMNS: tuple[str, ...] = ("partner", "time_s", "steps", "rel_speed_mps", "contact_type", "sumo_confirmed",
+                                      "other_vclass", "other_length_m", "other_width_m")
+"""The columns of a run's ``collisions.parquet``: one row per collision event (:class:`CollisionEvent`)."""
+
+
+def collisions_frame(events: Sequence[CollisionEvent]) -> pd.DataFrame:
+    """A run's collision events as the rows of ``collisions.parquet`` (:data:`COLLISION_COLUMNS`)."""
+    return pd.DataFrame([{c: getattr(e, c) for c in COLLISION_COLUMNS} for e in events], columns=list(COLLISION_COLUMNS))
 
 
 def write_result(result: EpisodeResult, out: Path) -> None:

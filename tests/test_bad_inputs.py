@@ -9,12 +9,16 @@ contain. The commands run concurrently once per module (each start of the CLI im
 
 from __future__ import annotations
 
+import math
 import os
+import shutil
 import subprocess
 import sys
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import torch
 
@@ -102,6 +106,28 @@ SCENARIO_CASES: list[tuple[str, str, tuple[str, ...], bool]] = [
     # paths SUMO or the OS cannot take
     ("net_with_comma.toml", "track", ("sq,uare.net.xml", "splits file names at ','"), True),
     ("symlink_loop_track.toml", "track", ("loop_a.net.xml", "cannot resolve the path: a symlink loop"), True),
+    # issue 25, bounded sizes: SUMO's numeric options within documented bounds
+    ("sumo_scale_huge.toml", "sumo.extra_options", ("'1e9'", "--scale", "bound [0, 10]"), True),
+    ("sumo_threads_huge.toml", "sumo.extra_options", ("'2147483647'", "--threads", "bound [1, 64]"), True),
+    ("sumo_scale_negative.toml", "sumo.extra_options", ("'-3'", "--scale"), False),
+    ("sumo_bool_word.toml", "sumo.extra_options", ("'maybe'", "--eager-insert", "true, false"), False),
+    ("sumo_sublane_tiny.toml", "sumo.extra_options", ("'0.0001'", "--lateral-resolution", ">= 0.05"), False),
+    ("sumo_speeddev_nan.toml", "sumo.extra_options", ("'nan'", "--default.speeddev"), False),
+    ("too_many_steps.toml", "duration_s", ("5e+08 steps", "more than 2000000"), True),
+    ("ego_1000m.toml", "ego.vehicle", ("length must be in (0, 30] m", "1000.0"), True),
+    ("ego_too_wide.toml", "ego.vehicle", ("width must be in (0, 4] m", "50.0"), False),
+    # issue 25, nonsense that used to be accepted: events that never fire, loops nothing can drive
+    ("event_after_end.toml", "events[0].at_s", ("60 s is after the scenario's end", "never fire"), True),
+    ("event_just_after_end.toml", "events[0].at_s", ("10.5 s is after", "duration_s = 10 s"), False),
+    ("lane_speed_zero.toml", "track", ("lane speed 0 on n", "speed > 0"), True),
+    ("loop_too_short.toml", "track", ("the loop is 14.1 m long", "shorter than 40 m"), True),
+    ("track_empty.toml", "track", ("is empty",), True),
+    ("track_blank.toml", "track", ("is empty",), False),
+    ("loop_edges_twice.toml", "loop_edges", ("edge 'e' is listed twice",), True),
+    ("loop_edges_empty.toml", "loop_edges", ("is empty",), False),
+    # issue 25, security: a scenario is data, its [bounds.NAME] never names code
+    ("bounds_module_factory.toml", "bounds", ("'helper:make'", "imports code", "command-line choice"), True),
+    ("bounds_stdlib_factory.toml", "bounds", ("'os:system'", "imports code"), False),
 ]
 # paths that are not corpus files: (path relative to tests/, field, reason words)
 PATH_CASES: list[tuple[str, str, tuple[str, ...]]] = [
@@ -124,7 +150,7 @@ ARG_CASES: list[tuple[str, tuple[str, ...], tuple[str, ...]]] = [
     ("batch_seeds_negative", ("batch", "oval_empty", "--controllers", "tracking", "--seeds", "-3"), ("--seeds",)),
     ("batch_zero_workers", ("batch", "oval_empty", "--controllers", "tracking", "--workers", "0"), ("--workers",)),
     ("batch_negative_timeout", ("batch", "oval_empty", "--controllers", "tracking", "--timeout", "-1"),
-     ("--timeout", ">= 0")),
+     ("--timeout", "must be in [0, 1e+08]")),
     ("batch_negative_duration", ("batch", "oval_empty", "--controllers", "tracking", "--duration", "-1"),
      ("--duration",)),
     ("batch_unknown_controller", ("batch", "oval_empty", "--controllers", "tracking,nope"), ("'nope'",)),
@@ -342,3 +368,481 @@ def test_a_bad_user_preset_is_one_line_naming_the_file_and_field(tmp_path: Path)
     assert proc.stderr.startswith(f"cosim: error: {preset}: params:"), proc.stderr
     assert "off_axis_policy_steer" in proc.stderr and "Traceback" not in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1 and not (tmp_path / "out").exists()
+
+
+# ------------------------------------------------------------------------------- third round (issue 25)
+# Each case runs in a folder of its own (the current folder of the CLI), laid out from its files; ``{d}`` in
+# an argument is that folder. Every case must end in one line "cosim: error: ...", exit status 2, leave
+# ``{d}/out`` empty and never run the folder's helper.py (which writes PWNED when imported or called).
+HELPER = ('from pathlib import Path\nPath("PWNED").write_text("imported")\n'
+          'def make(ctx):\n    Path("PWNED").write_text("called")\n'
+          '    from cosim.registry import SumoDriver\n    return SumoDriver()\n'
+          'def interact(*a):\n    Path("PWNED").write_text("called")\n')
+OVAL = str(ROOT / "sumo_scenarios" / "scenarios" / "oval_empty.toml")
+
+
+def _suite(controllers: str, extra: str = "", scenarios: str = f'["{OVAL}"]') -> str:
+    return f'scenarios = {scenarios}\ncontrollers = {controllers}\nseeds = [0]\nduration_s = 1.0\n{extra}'
+
+
+def _found(key: str) -> str:
+    return (f'track = "oval"\nduration_s = 1.0\nseed = 0\n[traffic]\ncount = 0\n[bounds."{key}"]\n'
+            'max_collisions = 0\n')
+
+
+# (id, class, files, arguments, words of the one-line error)
+WorkspaceCase = tuple[str, str, dict[str, str], tuple[str, ...], tuple[str, ...]]
+SECURITY_CASES: list[WorkspaceCase] = [
+    ("suite_module_factory", "security", {"helper.py": HELPER, "s.toml": _suite('["helper:make"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("s.toml", "controllers[0]", "'helper:make'", "imports code")),
+    ("suite_code_interact", "security", {"helper.py": HELPER, "s.toml": _suite('["code:interact"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("s.toml", "controllers[0]", "'code:interact'", "command-line")),
+    ("suite_second_controller", "security",
+     {"helper.py": HELPER, "s.toml": _suite('["tracking", "helper:interact"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("controllers[1]", "'helper:interact'")),
+    ("suite_overridden_still_data", "security", {"helper.py": HELPER, "s.toml": _suite('["helper:make"]')},
+     ("batch", "s.toml", "--controllers", "tracking", "--out", "{d}/out"), ("s.toml", "controllers[0]")),
+    ("suite_stdlib_factory", "security", {"s.toml": _suite('["os:getcwd"]')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("'os:getcwd'", "imports code")),
+    ("found_bounds_key", "security", {"helper.py": HELPER, "found/a.toml": _found("helper:make")},
+     ("batch", "found", "--out", "{d}/out"), ("a.toml", "bounds", "'helper:make'", "imports code")),
+    ("found_bounds_key_second_file", "security",
+     {"helper.py": HELPER, "found/a.toml": _found("tracking"), "found/b.toml": _found("helper:interact")},
+     ("batch", "found", "--out", "{d}/out"), ("b.toml", "bounds", "'helper:interact'")),
+    ("found_bounds_unknown_name", "security", {"found/a.toml": _found("not_installed")},
+     ("batch", "found", "--out", "{d}/out"), ("a.toml", "bounds.not_installed", "unknown controller")),
+    ("tune_suite_module_factory", "security", {"helper.py": HELPER, "s.toml": _suite('["helper:make"]')},
+     ("tune", "s.toml", "--trials", "1", "--out", "{d}/out"), ("s.toml", "controllers[0]", "imports code")),
+    ("tune_validate_module_factory", "security",
+     {"helper.py": HELPER, "s.toml": _suite('["tracking"]'), "v.toml": _suite('["helper:make"]')},
+     ("tune", "s.toml", "--validate", "v.toml", "--trials", "1", "--out", "{d}/out"), ("v.toml", "controllers[0]")),
+    ("suite_sweep_with_module_factory", "security",
+     {"helper.py": HELPER, "s.toml": _suite('["helper:make"]', '[sweep]\n"ego.speed_mps" = [1, 2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("controllers[0]", "imports code")),
+]
+S_VARIED = str(ROOT / "sumo_scenarios" / "scenarios" / "ext_cut_in_varied.toml")
+NOT_SQLITE = "this is not a database\n"
+NAME_CASES: list[WorkspaceCase] = [
+    ("tune_name_escapes", "names", {}, ("tune", "smoke", "--name", "../../x", "--out", "{d}/out"),
+     ("--name", "'../../x' is not a controller name")),
+    ("tune_name_slash", "names", {}, ("tune", "smoke", "--name", "a/b", "--out", "{d}/out"), ("--name", "'a/b'")),
+    ("tune_name_builtin", "names", {}, ("tune", "smoke", "--name", "fusion", "--out", "{d}/out"),
+     ("--name", "'fusion' is a built-in controller")),
+    ("tune_name_builtin_sumo", "names", {}, ("tune", "smoke", "--name", "sumo", "--out", "{d}/out"),
+     ("'sumo' is a built-in",)),
+    ("tune_name_empty", "names", {}, ("tune", "smoke", "--name", "", "--out", "{d}/out"), ("--name", "''")),
+    ("tune_name_trial", "names", {}, ("tune", "smoke", "--name", "tune_trial_3", "--out", "{d}/out"),
+     ("--name", "tune_trial_N")),
+]
+SIZE_CASES: list[WorkspaceCase] = [
+    ("sweep_100k_points", "sizes", {"s.toml": _suite('["tracking"]', '[sweep]\n' + "".join(
+        f'"ego.{k}" = [{", ".join(str(v) for v in range(18))}]\n' for k in ("speed_mps", "start_s_m", "lateral_offset_m",
+                                                                          "target_speed_mps")))},
+     ("batch", "s.toml", "--out", "{d}/out"), ("s.toml", "sweep", "104976 grid points", "more than 10000")),
+    ("sweep_1e8_points", "sizes", {"s.toml": _suite('["tracking"]', '[sweep]\n' + "".join(
+        f'"vehicles.v{i}.speed_mps" = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n' for i in range(8)))},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep", "100000000 grid points")),
+    ("sweep_runs_over_cap", "sizes", {"s.toml": _suite('["tracking", "sumo"]', '[sweep]\n"ego.speed_mps" = ['
+                                                       + ", ".join(str(v) for v in range(10)) + "]\n").replace(
+        "seeds = [0]", 'seeds = "0-9999"')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep", "200000 runs", "more than 100000")),
+    ("batch_runs_over_cap", "sizes", {}, ("batch", "oval_empty", "oval_traffic30", "--controllers",
+                                         "tracking,sumo,fusion,ddpg,apf_tracking,fusion_safe", "--seeds", "0-9999",
+                                         "--out", "{d}/out"), ("runs", "more than 100000")),
+    ("search_budget_huge", "sizes", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "1e12",
+                                        "--out", "{d}/out"), ("--budget", "an integer")),
+    ("search_budget_over_cap", "sizes", {}, ("search", S_VARIED, "--controller", "tracking", "--budget",
+                                            "100000000", "--out", "{d}/out"), ("--budget", "[1, 100000]")),
+    ("search_workers_huge", "sizes", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                         "--workers", "100000", "--out", "{d}/out"), ("--workers", "[1, 256]")),
+    ("tune_trials_huge", "sizes", {}, ("tune", "smoke", "--trials", "99999999", "--out", "{d}/out"),
+     ("--trials", "[1, 10000]")),
+    ("tune_workers_zero", "sizes", {}, ("tune", "smoke", "--workers", "0", "--out", "{d}/out"), ("--workers",)),
+    ("run_timeout_negative", "sizes", {}, ("run", "oval_empty", "--timeout", "-1", "--out", "{d}/out"),
+     ("--timeout", "must be in [0, 1e+08]")),
+    ("run_timeout_nan", "sizes", {}, ("run", "oval_empty", "--timeout", "nan", "--out", "{d}/out"),
+     ("--timeout", "finite")),
+]
+NONFINITE_CASES: list[WorkspaceCase] = [
+    ("search_threshold_nan", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                              "--objective", "min_ttc", "--threshold", "nan", "--out", "{d}/out"),
+     ("--threshold", "finite")),
+    ("search_threshold_inf", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                              "--threshold", "inf", "--out", "{d}/out"), ("--threshold", "finite")),
+    ("search_threshold_negative", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget",
+                                                   "2", "--threshold", "-1", "--out", "{d}/out"),
+     ("--threshold", "> 0")),
+    ("search_duration_nan", "nonfinite", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                             "--duration", "nan", "--out", "{d}/out"), ("--duration", "finite")),
+    ("tune_duration_inf", "nonfinite", {}, ("tune", "smoke", "--duration", "inf", "--out", "{d}/out"),
+     ("--duration", "finite")),
+]
+TRACEBACK_CASES: list[WorkspaceCase] = [
+    ("freeze_negative_seed", "traceback", {}, ("freeze", "oval_empty", "--seed", "-5"), ("--seed", "[0, 2147483647]")),
+    ("freeze_out_folder", "traceback", {}, ("freeze", "oval_empty", "--seed", "1", "--out", "{d}"),
+     ("is a directory",)),
+    ("freeze_out_dev_full", "traceback", {}, ("freeze", "oval_empty", "--seed", "1", "--out", "/dev/full"),
+     ("/dev/full", "not a regular file")),
+    ("freeze_out_dev_null", "traceback", {}, ("freeze", "oval_empty", "--seed", "1", "--out", "/dev/null"),
+     ("/dev/null", "not a regular file")),
+    ("search_resume_corrupt", "traceback", {"out/study.db": NOT_SQLITE},
+     ("search", S_VARIED, "--controller", "tracking", "--budget", "2", "--resume", "--out", "{d}/out"),
+     ("study.db", "not an SQLite file")),
+    ("tune_resume_corrupt", "traceback", {"out/study.db": NOT_SQLITE},
+     ("tune", "smoke", "--trials", "1", "--resume", "--out", "{d}/out"), ("study.db", "not an SQLite file")),
+    ("tune_resume_study_folder", "traceback", {"out/study.db/x": "x"},
+     ("tune", "smoke", "--trials", "1", "--resume", "--out", "{d}/out"), ("study.db", "is a directory")),
+    ("search_negative_seed", "traceback", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                              "--seed", "-3", "--out", "{d}/out"), ("--seed",)),
+    ("tune_negative_sampler_seed", "traceback", {}, ("tune", "smoke", "--sampler-seed", "-1", "--out", "{d}/out"),
+     ("--sampler-seed",)),
+    ("tune_negative_seeds", "traceback", {}, ("tune", "smoke", "--seeds", "-2", "--out", "{d}/out"), ("--seeds",)),
+    ("tracks_family_negative_seed", "traceback", {}, ("tracks", "generate", "--family", "--seed", "-5", "--out",
+                                                     "{d}/out"), ("--seed", "[0, 2147483647]")),
+    ("tracks_seed_huge", "traceback", {}, ("tracks", "generate", "--seed", "99999999999", "--out", "{d}/out"),
+     ("--seed",)),
+    ("run_factory_raises", "traceback", {"fac.py": "def boom(ctx):\n    raise RuntimeError('no')\n"},
+     ("run", "oval_empty", "--controller", "fac:boom", "--out", "{d}/out"), ("its factory raised RuntimeError",)),
+    ("run_factory_none", "traceback", {"fac.py": "def nothing(ctx):\n    return None\n"},
+     ("run", "oval_empty", "--controller", "fac:nothing", "--out", "{d}/out"), ("returned NoneType",)),
+    ("run_factory_no_act", "traceback", {"fac.py": "class C:\n    name = 'c'\n"
+                                         "    from cosim.control import Requirements\n    requirements = Requirements()\n"
+                                         "    def reset(self, seed=None): pass\ndef noact(ctx):\n    return C()\n"},
+     ("run", "oval_empty", "--controller", "fac:noact", "--out", "{d}/out"), ("lacks name, reset or act",)),
+    ("run_factory_not_callable", "traceback", {"fac.py": "VALUE = 3\n"},
+     ("run", "oval_empty", "--controller", "fac:VALUE", "--out", "{d}/out"), ("not callable",)),
+    ("run_duration_too_many_steps", "sizes", {}, ("run", "oval_empty", "--duration", "9000000", "--out", "{d}/out"),
+     ("duration_s", "9e+07 steps", "more than 2000000")),
+    ("run_duration_below_step", "traceback", {}, ("run", "oval_empty", "--duration", "1e-9", "--out", "{d}/out"),
+     ("duration_s", "shorter than one step")),
+]
+UNCLEAR_CASES: list[WorkspaceCase] = [
+    ("sweep_key_with_equals", "unclear", {"s.toml": _suite('["tracking"]', '[sweep]\n"ego.speed_mps=1,ego.start_s_m"'
+                                                         ' = [2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep.ego.speed_mps=1,ego.start_s_m", "one field path")),
+    ("sweep_key_with_at", "unclear", {"s.toml": _suite('["tracking"]', '[sweep]\n"ego.speed_mps@x" = [2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("one field path",)),
+    ("sweep_key_no_section", "unclear", {"s.toml": _suite('["tracking"]', '[sweep]\nspeed = [2]\n')},
+     ("batch", "s.toml", "--out", "{d}/out"), ("sweep.speed",)),
+    ("search_resume_without_study", "unclear", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                                   "--resume", "--out", "{d}/out"), ("--resume", "no study to resume")),
+    ("tune_resume_without_study", "unclear", {}, ("tune", "smoke", "--resume", "--out", "{d}/out"),
+     ("--resume", "no study to resume")),
+    ("search_resume_unrelated_sqlite", "unclear", {}, ("search", S_VARIED, "--controller", "tracking", "--budget",
+                                                      "2", "--resume", "--out", "{d}/out"),
+     ("study.db", "without Optuna's tables")),
+    ("tune_resume_unrelated_sqlite", "unclear", {}, ("tune", "smoke", "--resume", "--out", "{d}/out"),
+     ("study.db", "without Optuna's tables")),
+    ("search_over_existing_study", "unclear", {}, ("search", S_VARIED, "--controller", "tracking", "--budget", "2",
+                                                  "--out", "{d}/out"), ("holds a study already", "--resume")),
+]
+# cases whose folder needs more than text files: id -> a function of the case's folder, run before the CLI
+SETUP: dict[str, Callable[[Path], None]] = {}
+
+
+def _unrelated_sqlite(folder: Path) -> None:
+    import sqlite3
+
+    (folder / "out").mkdir()
+    con = sqlite3.connect(folder / "out" / "study.db")
+    con.execute("CREATE TABLE notes (text)")
+    con.commit()
+    con.close()
+
+
+for _key in ("search_resume_unrelated_sqlite", "tune_resume_unrelated_sqlite", "search_over_existing_study"):
+    SETUP[_key] = _unrelated_sqlite
+WORKSPACE_CASES: list[WorkspaceCase] = [*SECURITY_CASES, *NAME_CASES, *SIZE_CASES, *NONFINITE_CASES,
+                                        *TRACEBACK_CASES, *UNCLEAR_CASES]
+
+
+def _lay_out(folder: Path, files: dict[str, str]) -> None:
+    for rel, text in files.items():
+        path = folder / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+
+
+def _cli_in(folder: Path, *args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "cosim.cli", *args], capture_output=True, text=True,
+                          cwd=folder, timeout=600, check=False, stdin=subprocess.DEVNULL)
+
+
+@pytest.fixture(scope="module")
+def workspace_results(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[subprocess.CompletedProcess[str], Path]]:
+    """Every workspace case through the CLI once (concurrently): id -> (process result, its folder)."""
+    tmp = tmp_path_factory.mktemp("workspace")
+    jobs = {}
+    for key, _cls, files, args, _words in WORKSPACE_CASES:
+        folder = tmp / key
+        folder.mkdir()
+        _lay_out(folder, files)
+        if key in SETUP:
+            SETUP[key](folder)
+        jobs[key] = (folder, tuple(a.replace("{d}", str(folder)) for a in args))
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        futures = {k: pool.submit(_cli_in, folder, *args) for k, (folder, args) in jobs.items()}
+        return {k: (f.result(), jobs[k][0]) for k, f in futures.items()}
+
+
+@pytest.mark.parametrize(("key", "cls", "files", "args", "words"), WORKSPACE_CASES,
+                         ids=[f"{c[1]}-{c[0]}" for c in WORKSPACE_CASES])
+def test_workspace_case_is_one_clear_line(workspace_results: dict, key: str, cls: str, files: dict, args: tuple,
+                                          words: tuple[str, ...]) -> None:
+    res, folder = workspace_results[key]
+    _assert_one_line_error(res, words)
+    assert not (folder / "PWNED").exists(), f"a data file ran code: {(folder / 'PWNED').read_text()}"
+    out = folder / "out"
+    if key in SETUP or any(f.startswith("out/") for f in files):  # only what the case laid out is there
+        assert sorted(p.relative_to(out) for p in out.rglob("*")) == sorted(
+            p.relative_to(out) for p in out.rglob("*") if (p.name == "study.db" or p.parent.name == "study.db")), \
+            sorted(out.rglob("*"))
+    else:
+        _assert_nothing_written(out)
+    if SETUP.get(key) is _unrelated_sqlite:  # nobody's tables were written into another program's database
+        import sqlite3
+
+        con = sqlite3.connect(out / "study.db")
+        assert [r[0] for r in con.execute("SELECT name FROM sqlite_master")] == ["notes"]
+        con.close()
+
+
+def test_module_factory_stays_a_command_line_choice(tmp_path: Path) -> None:
+    """What the user types still imports their code: `run --controller helper:make` and `batch --controllers`."""
+    (tmp_path / "helper.py").write_text(HELPER)
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", "helper:make", "--duration", "1")
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "PWNED").read_text() == "called"
+    (tmp_path / "PWNED").unlink()
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "helper:make", "--out", str(tmp_path / "b"),
+                  "--duration", "1", "--workers", "1", "--no-report", "--no-progress")
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "PWNED").read_text() == "called"
+
+
+def test_restricted_registry_imports_nothing_it_was_not_given(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """After restrict_imports (what the CLI does), a module:factory string not given imports nothing."""
+    from cosim import registry
+
+    (tmp_path / "helper_r3.py").write_text(HELPER)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(registry, "_ALLOWED_SPECS", set())
+    with pytest.raises(registry.UnknownController, match="not given on the command line"):
+        registry.resolve("helper_r3:make")
+    with pytest.raises(registry.UnknownController, match="imports code"):
+        registry.check_data_name("helper_r3:make")
+    assert "helper_r3" not in sys.modules and not (tmp_path / "PWNED").exists()
+    src = registry.ControllerSource("helper_r3", str(tmp_path), "helper_r3:make")  # a command-line job carries it
+    src.load()
+    assert registry.resolve("helper_r3:make") is not None and (tmp_path / "PWNED").exists()
+
+
+# ------------------------------------------------------------------ report on damaged batch folders
+def _damage(kind: str, d: Path) -> None:
+    """Damage a copy ``d`` of a finished two-run batch folder in one way."""
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    run0 = sorted((d / "runs").iterdir())[0]
+    if kind == "summary_garbage":
+        (d / "summary.parquet").write_text("garbage\n")
+    elif kind == "summary_truncated":
+        (d / "summary.parquet").write_bytes((d / "summary.parquet").read_bytes()[:300])
+    elif kind == "trace_truncated":
+        (run0 / "trace.parquet").write_bytes((run0 / "trace.parquet").read_bytes()[:500])
+    elif kind == "run_summary_corrupt":
+        (d / "summary.parquet").unlink()  # the report falls back to the runs' own summaries
+        (run0 / "summary.parquet").write_bytes(b"PAR1" + b"\0" * 64 + b"PAR1")
+    elif kind == "summary_symlink":
+        (d / "summary.parquet").unlink()
+        (d / "summary.parquet").symlink_to("/etc/hostname")
+    elif kind == "plots_is_a_file":
+        shutil.rmtree(d / "plots", ignore_errors=True)
+        (d / "plots").write_text("not a folder\n")
+    elif kind == "report_md_is_a_folder":
+        (d / "report.md").unlink()
+        (d / "report.md").mkdir()
+    elif kind == "trace_bomb":  # 60 million zeros: 0.3 MB on disk, 480 MB in memory
+        pq.write_table(pa.table({"x": np.zeros(60_000_000)}), run0 / "trace.parquet", compression="zstd")
+    elif kind == "summary_not_a_summary":
+        pd.DataFrame({"a": [1, 2]}).to_parquet(d / "summary.parquet")
+
+
+REPORT_CASES: list[tuple[str, tuple[str, ...]]] = [
+    ("summary_garbage", ("summary.parquet", "not a readable Parquet file")),
+    ("summary_truncated", ("summary.parquet", "corrupt or truncated")),
+    ("trace_truncated", ("trace.parquet", "not a readable Parquet file")),
+    ("run_summary_corrupt", ("summary.parquet", "not a readable Parquet file")),
+    ("summary_symlink", ("summary.parquet", "is a symlink")),
+    ("plots_is_a_file", ("plots", "cannot be written")),
+    ("report_md_is_a_folder", ("report.md", "is a directory")),
+    ("trace_bomb", ("trace.parquet", "60000000 rows", "more than the reader's bound")),
+    ("summary_not_a_summary", ("not a batch summary",)),
+]
+
+
+@pytest.fixture(scope="module")
+def small_batch(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A finished batch of two short runs (the real CLI), copied by the tests that damage it."""
+    out = tmp_path_factory.mktemp("small_batch") / "b"
+    res = _cli("batch", "oval_empty", "--controllers", "tracking", "--seeds", "0-1", "--duration", "2",
+               "--workers", "1", "--no-progress", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    return out
+
+
+@pytest.fixture(scope="module")
+def report_results(small_batch: Path, tmp_path_factory: pytest.TempPathFactory) -> dict:
+    tmp = tmp_path_factory.mktemp("reports")
+    folders = {}
+    for kind, _words in REPORT_CASES:
+        d = tmp / kind
+        shutil.copytree(small_batch, d, symlinks=True)
+        _damage(kind, d)
+        folders[kind] = d
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        futures = {k: pool.submit(_cli, "report", str(d)) for k, d in folders.items()}
+        return {k: f.result() for k, f in futures.items()}
+
+
+@pytest.mark.parametrize(("kind", "words"), REPORT_CASES, ids=[c[0] for c in REPORT_CASES])
+def test_report_on_a_damaged_folder_is_one_line(report_results: dict, kind: str, words: tuple[str, ...]) -> None:
+    _assert_one_line_error(report_results[kind], words)
+
+
+def test_report_counts_a_run_listed_twice_once_and_survives_inf(small_batch: Path, tmp_path: Path) -> None:
+    d = tmp_path / "b"
+    shutil.copytree(small_batch, d)
+    s = pd.read_parquet(d / "summary.parquet")
+    s["lat_dev_max_m"] = [math.inf, -math.inf]
+    pd.concat([s, s], ignore_index=True).to_parquet(d / "summary.parquet")
+    res = _cli("report", str(d))
+    assert res.returncode == 0, res.stderr
+    by = pd.read_csv(d / "by_scenario.csv")
+    assert by["runs"].tolist() == [2]  # not 4
+    assert "2 runs: ok 2" in (d / "report.md").read_text()
+
+
+# ------------------------------------------------------------------ non-finite commands are never ok
+NAN_HELPER = ("from cosim.control import Command, Requirements\n"
+              "class Bad:\n    name = 'bad'\n    requirements = Requirements()\n"
+              "    def __init__(self, steer, accel, after):\n        self.steer, self.accel, self.after, self.n = steer, accel, after, 0\n"
+              "    def reset(self, seed=None):\n        self.n = 0\n"
+              "    def act(self, sensors):\n        self.n += 1\n"
+              "        return Command(self.steer, self.accel, {}) if self.n > self.after else Command(0.0, 0.1, {})\n"
+              "def nan_steer(ctx):\n    return Bad(float('nan'), 0.0, 5)\n"
+              "def inf_accel(ctx):\n    return Bad(0.0, float('inf'), 0)\n"
+              "def no_command(ctx):\n    b = Bad(0.0, 0.0, 0)\n    b.act = lambda s: None\n    return b\n")
+
+
+@pytest.mark.parametrize(("factory", "words"), [("nan_steer", ("step 5", "steer = nan")),
+                                                 ("inf_accel", ("step 0", "accel = inf")),
+                                                 ("no_command", ("NoneType, not a cosim.control.Command",))])
+def test_run_with_a_non_finite_command_is_invalid(tmp_path: Path, factory: str, words: tuple[str, ...]) -> None:
+    (tmp_path / "bad.py").write_text(NAN_HELPER)
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", f"bad:{factory}", "--duration", "3",
+                  "--out", str(tmp_path / "out"))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    line = res.stderr.strip().splitlines()[-1]
+    assert line.startswith("cosim: error: --controller: ") and "status invalid" in line, line
+    assert all(w in line for w in words), line
+    s = pd.read_parquet(tmp_path / "out" / "summary.parquet").iloc[0]
+    assert s["status"] == "invalid" and all(w in s["error"] for w in words)
+    assert int(s["steps"]) == len(pd.read_parquet(tmp_path / "out" / "trace.parquet"))  # the steps before it
+
+
+def test_batch_records_non_finite_commands_as_invalid(tmp_path: Path) -> None:
+    (tmp_path / "bad.py").write_text(NAN_HELPER)
+    out = tmp_path / "out"
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "bad:nan_steer,tracking", "--duration", "2",
+                  "--workers", "1", "--no-progress", "--out", str(out))
+    assert res.returncode == 1, res.stderr
+    assert "1 run(s) invalid" in res.stderr and "Traceback" not in res.stderr, res.stderr
+    s = pd.read_parquet(out / "summary.parquet").set_index("controller")
+    assert s.loc["bad:nan_steer", "status"] == "invalid" and "steer = nan" in s.loc["bad:nan_steer", "error"]
+    assert s.loc["tracking", "status"] == "ok"
+    by = pd.read_csv(out / "by_scenario.csv").set_index("controller")
+    means = [c for c in by.columns if c.endswith("_mean")]
+    assert by.loc["bad:nan_steer", "invalid_runs"] == 1 and by.loc["bad:nan_steer", means].isna().all()
+    assert by.loc["tracking", means].notna().any()
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "bad:nan_steer,tracking", "--duration", "2",
+                  "--workers", "1", "--no-progress", "--out", str(out), "--resume")
+    assert "rerunning" not in res.stderr  # an invalid run is deterministic: kept
+
+
+def test_a_controller_whose_act_raises_is_an_error_run(tmp_path: Path) -> None:
+    (tmp_path / "bad.py").write_text(NAN_HELPER + "def raises(ctx):\n    b = Bad(0.0, 0.0, 0)\n"
+                                     "    def act(s):\n        raise ValueError('bad sensor')\n    b.act = act\n    return b\n")
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", "bad:raises", "--duration", "1",
+                  "--out", str(tmp_path / "out"))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert res.stderr.strip().splitlines()[-1].startswith("cosim: error: --controller: step 0: the controller "
+                                                          "'bad:raises' raised ValueError: bad sensor")
+    assert pd.read_parquet(tmp_path / "out" / "summary.parquet").iloc[0]["status"] == "error"
+
+
+def test_a_factory_that_raises_is_an_error_run_in_a_batch(tmp_path: Path) -> None:
+    (tmp_path / "fac.py").write_text("def boom(ctx):\n    raise RuntimeError('no such thing')\n")
+    out = tmp_path / "out"
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", "fac:boom", "--duration", "1", "--workers", "1",
+                  "--no-progress", "--out", str(out))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    s = pd.read_parquet(out / "summary.parquet").iloc[0]
+    assert s["status"] == "error" and "its factory raised RuntimeError: no such thing" in s["error"]
+
+
+def test_run_timeout_stops_a_controller_that_hangs(tmp_path: Path) -> None:
+    (tmp_path / "slow.py").write_text(NAN_HELPER + "import time\ndef hang(ctx):\n    b = Bad(0.0, 0.0, 0)\n"
+                                      "    b.act = lambda s: time.sleep(3600)\n    return b\n")
+    res = _cli_in(tmp_path, "run", "oval_empty", "--controller", "slow:hang", "--timeout", "2",
+                  "--out", str(tmp_path / "out"))
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert res.stderr.strip().splitlines()[-1].startswith("cosim: error: --timeout: the run did not finish within 2 s")
+    assert not any((tmp_path / "out").iterdir())
+
+
+# ------------------------------------------------------------------ names used as paths
+def test_controllers_agreeing_in_60_characters_get_their_own_run_folders(tmp_path: Path) -> None:
+    long = "a_module_whose_name_is_long_enough_to_fill_the_sixty_characters_of_a_slug"
+    (tmp_path / f"{long}.py").write_text("from cosim.registry import SumoDriver\n"
+                                         "def make_one(ctx):\n    return SumoDriver()\n"
+                                         "def make_two(ctx):\n    return SumoDriver()\n")
+    names = f"{long}:make_one,{long}:make_two"
+    out = tmp_path / "out"
+    res = _cli_in(tmp_path, "batch", "oval_empty", "--controllers", names, "--duration", "1", "--workers", "1",
+                  "--no-progress", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert len(list((out / "runs").iterdir())) == 2
+    s = pd.read_parquet(out / "summary.parquet")
+    assert sorted(s["controller"]) == sorted(names.split(",")) and s["run_id"].nunique() == 2
+
+
+def test_run_ids_of_names_that_fit_are_kept() -> None:
+    from cosim.batch import Job
+
+    assert Job("oval_empty", "tracking", 3).run_id.endswith("__tracking__s3")  # as earlier versions named them
+    a, b = Job("oval_empty", "x" * 70 + ":a", 0).run_id, Job("oval_empty", "x" * 70 + ":b", 0).run_id
+    c = Job("oval_empty", "x" * 70 + "_a", 0).run_id
+    assert len({a, b, c}) == 3 and all(len(i) < 160 for i in (a, b, c))
+
+
+def test_a_preset_cannot_shadow_a_built_in(tmp_path: Path) -> None:
+    (tmp_path / "fusion.toml").write_text('name = "fusion"\n[params]\n')
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli", "run", "oval_empty", "--controller", "fusion",
+                           "--duration", "1", "--out", str(tmp_path / "out")], capture_output=True, text=True,
+                          env={**os.environ, "COSIM_PRESETS": str(tmp_path)}, timeout=120, check=False)
+    _assert_one_line_error(proc, (str(tmp_path / "fusion.toml"), "name", "'fusion' is a built-in controller"))
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_second_batch_with_other_seeds_says_what_it_leaves_out(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    args = ("batch", "oval_empty", "--controllers", "tracking", "--duration", "1", "--workers", "1", "--no-progress",
+            "--no-report", "--out", str(out))
+    assert _cli(*args, "--seeds", "0").returncode == 0
+    res = _cli(*args, "--seeds", "1")
+    assert res.returncode == 0, res.stderr
+    assert "1 run folder(s)" in res.stderr and "of another batch" in res.stderr and "__s0" in res.stderr
+    assert _cli("report", str(out)).returncode == 0
+    assert "Not in this report: 1 run folder(s)" in (out / "report.md").read_text()

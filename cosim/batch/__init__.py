@@ -102,6 +102,8 @@ def _run_locked(jobs: Sequence[Job], out: Path, runner: Backend, timeout_s: floa
                 progress: bool, note_strays: bool = True) -> pd.DataFrame:
     jobs = dedupe(jobs)
     todo = _resumed(out, jobs, note_strays) if resume else list(jobs)
+    if not resume and note_strays:
+        _note_other_batches(out, jobs)
     n_failed = 0
     timing_rows: list[dict[str, object]] = []
 
@@ -117,10 +119,10 @@ def _run_locked(jobs: Sequence[Job], out: Path, runner: Backend, timeout_s: floa
         nonlocal n_failed
         timing_rows.append({"run_id": job.run_id, **timings})
         fresh[job.run_id] = summary
-        if summary.get("status") == "error":
+        if summary.get("status") in ("error", "invalid"):
             n_failed += 1
             if progress:
-                bar.write(f"error: {job.run_id}: {summary.get('error')}", file=sys.stderr)
+                bar.write(f"{summary.get('status')}: {job.run_id}: {summary.get('error')}", file=sys.stderr)
         bar.update(1)
         bar.set_postfix(failed=n_failed)
 
@@ -163,17 +165,33 @@ def _run_locked(jobs: Sequence[Job], out: Path, runner: Backend, timeout_s: floa
     return summary
 
 
+def _stray_runs(out: Path, jobs: Sequence[Job]) -> list[str]:
+    known = {j.run_id for j in jobs}
+    return sorted(d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known)
+
+
+def _note_other_batches(out: Path, jobs: Sequence[Job]) -> None:
+    """A batch into a folder that holds another batch's runs says that they stay out of its summary."""
+    strays = _stray_runs(out, jobs)
+    if strays:
+        print(f"batch: {len(strays)} run folder(s) in {out / 'runs'} are of another batch (other seeds, "
+              f"controllers or scenarios) and are left out of this summary and report: {', '.join(strays[:3])}"
+              f"{', ...' if len(strays) > 3 else ''}; give each batch its own --out to keep both",
+              file=sys.stderr)
+
+
 def _resumed(out: Path, jobs: list[Job], note_strays: bool) -> list[Job]:
     """The jobs ``--resume`` runs again (saying why), noting run folders that belong to other inputs."""
     todo, why = resume_plan(out, jobs)
     for reason, ids in why.items():
         print(f"resume: rerunning {len(ids)} run(s): {reason}: {', '.join(ids[:3])}"
               f"{', ...' if len(ids) > 3 else ''}", file=sys.stderr)
-    known = {j.run_id for j in jobs}
-    strays = [d.name for d in (out / "runs").glob("*") if d.is_dir() and d.name not in known] if note_strays else []
+    strays = _stray_runs(out, jobs) if note_strays else []
     if strays:
         print(f"resume: {len(strays)} run folder(s) in {out / 'runs'} belong to other inputs (a changed "
-              f"scenario file?) and are left out of the summary: {', '.join(strays[:3])}"
+              "scenario file, other seeds or controllers, or a run id of an older version: names longer than 60 "
+              "characters or with other characters than [A-Za-z0-9_.-] now carry a digest, so those runs are "
+              f"rerun) and are left out of the summary: {', '.join(strays[:3])}"
               f"{', ...' if len(strays) > 3 else ''}", file=sys.stderr)
     return todo
 
@@ -255,7 +273,11 @@ def cmd_batch(args: argparse.Namespace) -> int:
     writer = plugins.report_writer()
     if not args.no_report and writer is not None:
         print(f"wrote {writer(out)}")
-    bad = int(summary["status"].isin(["failed", "error"]).sum()) if len(summary) else 0
+    bad = int(summary["status"].isin(["failed", "error", "invalid"]).sum()) if len(summary) else 0
+    if len(summary) and (summary["status"] == "invalid").any():
+        inv = summary[summary["status"] == "invalid"]
+        print(f"batch: {len(inv)} run(s) invalid (a controller returned a non-finite command; the run stopped "
+              f"there), e.g. {inv.iloc[0]['run_id']}: {inv.iloc[0]['error']}", file=sys.stderr)
     return 0 if bad == 0 else 1
 
 
@@ -279,7 +301,12 @@ def cmd_report(args: argparse.Namespace) -> int:
     if writer is None:
         raise FileNotFoundError(f"{args.dir}: no report writer is installed (the analysis plugin, entry point "
                                 "cosim.plugins: analysis)")
-    print(f"wrote {writer(args.dir)}")
+    try:
+        print(f"wrote {writer(args.dir)}")
+    except OSError as exc:  # report.md or by_scenario.csv is a folder, the disk is full, ...
+        print(f"cosim: error: {args.dir}: the report cannot be written: {exc.filename or ''}: "
+              f"{exc.strerror or exc}", file=sys.stderr)
+        return 2
     return 0
 
 
@@ -298,7 +325,7 @@ def add_batch_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, default=None, help="output folder (default: runs/<suite>)")
     p.add_argument("--resume", action="store_true",
                    help="keep runs already finished in the output folder with the same inputs; rerun the rest")
-    p.add_argument("--timeout", type=cliargs.nonneg_float, default=DEFAULT_TIMEOUT_S,
+    p.add_argument("--timeout", type=cliargs.timeout, default=DEFAULT_TIMEOUT_S,
                    help=f"per-run timeout [s] (default {DEFAULT_TIMEOUT_S:g}; 0 = none)")
     p.add_argument("--backend", choices=list(BACKENDS), default="local", help="where the runs execute")
     p.add_argument("--address", default=None, help="Ray cluster address (default: a local Ray instance)")

@@ -21,11 +21,12 @@ class ResultWriteError(OSError):
 def deterministic_errors() -> tuple[type[BaseException], ...]:
     """Exceptions that mean the run itself is refused (rerunning gives the same): recorded as ``error``."""
     from cosim.control import CheckpointError
+    from cosim.registry import ControllerError
     from cosim.scenario import ScenarioError
     from cosim.session import SumoError
     from cosim.tracks import TrackError
 
-    types: list[type[BaseException]] = [ScenarioError, TrackError, CheckpointError, SumoError]
+    types: list[type[BaseException]] = [ScenarioError, TrackError, CheckpointError, SumoError, ControllerError]
     try:
         import libsumo
 
@@ -113,7 +114,7 @@ def execute_job(job: Job, out_dir: Path | str | None) -> tuple[dict[str, object]
     import tempfile
 
     from cosim.batch.faults import fault_for, inject
-    from cosim.runner import EpisodeResult, run_episode, write_result
+    from cosim.runner import EpisodeResult, collisions_frame, run_episode, write_result
 
     install_timers()
     _TIMES.clear()
@@ -129,8 +130,7 @@ def execute_job(job: Job, out_dir: Path | str | None) -> tuple[dict[str, object]
         except (*deterministic_errors(), InputChanged) as exc:  # type: ignore[misc]
             t1 = time.perf_counter()
             summary = error_summary(job, " ".join(f"{type(exc).__name__}: {exc}".split()), t1 - t0)
-            res = EpisodeResult(pd.DataFrame(), summary, pd.DataFrame(
-                columns=["partner", "time_s", "steps", "rel_speed_mps", "sumo_confirmed"]))
+            res = EpisodeResult(pd.DataFrame(), summary, collisions_frame([]))
     res.summary.update(scenario=job.name, **job.identity())
     t2 = time.perf_counter()
     if out_dir is not None:

@@ -19,6 +19,8 @@ from cosim.trackgen import GeneratedTrack
 MAX_DURATION_S = 1e7  # longest episode or event time accepted [s] (115 days; SUMO's clock ends near 9.2e12 s)
 MAX_SPEED_MPS = 100.0  # fastest speed a scenario may ask for [m/s] (360 km/h)
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.@=,+-]{0,199}$"  # names name folders: no '/', no leading '.'
+MAX_STEPS = 2_000_000  # steps of one episode (duration_s / step_length_s): its trace is kept in memory
+MAX_VEHICLE_SIZE_M = {"length": 30.0, "width": 4.0}  # the largest ego a scenario may state [m] (a road train)
 
 
 PosFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
@@ -93,6 +95,8 @@ class EgoSpec(_Frozen):
                 raise ValueError(f"unknown vehicle parameter {key!r} (known: {', '.join(known)})")
             if not math.isfinite(value):
                 raise ValueError(f"{key} must be finite (got {value!r})")
+            if key in MAX_VEHICLE_SIZE_M and not 0 < value <= MAX_VEHICLE_SIZE_M[key]:
+                raise ValueError(f"{key} must be in (0, {MAX_VEHICLE_SIZE_M[key]:g}] m (got {value!r})")
         try:
             VehicleParams(**cast("dict[str, Any]", v))  # names checked above, values by VehicleParams
         except (TypeError, ValueError) as exc:
@@ -334,6 +338,8 @@ class Scenario(_Frozen):
     @classmethod
     def _generated_track(cls, v: object) -> object:
         """A table is a generated track: report its own field (e.g. ``generated.min_radius_m``), not the union's."""
+        if isinstance(v, str) and not v.strip():
+            raise ValueError("is empty: name a bundled track, a .net.xml path or { generated = { ... } }")
         if isinstance(v, str | GeneratedTrack):
             return v
         if not isinstance(v, dict):
@@ -344,6 +350,30 @@ class Scenario(_Frozen):
         except ValidationError as exc:
             err = exc.errors()[0]
             raise ValueError(f"{_loc(err)}: {_reason(err)}") from None
+
+    @field_validator("bounds")
+    @classmethod
+    def _bounds_name_no_code(cls, v: dict[str, Bounds]) -> dict[str, Bounds]:
+        """A scenario is data: its ``[bounds.NAME]`` may name a controller, never ``module:factory`` code."""
+        for name in v:
+            if ":" in name or not name.strip():
+                raise ValueError(f"{name!r}: a scenario's [bounds.NAME] names a registered controller, a preset "
+                                 "or an entry point; package.module:factory imports code and is a command-line "
+                                 "choice (--controllers)")
+        return v
+
+    @field_validator("loop_edges")
+    @classmethod
+    def _loop_once(cls, v: list[str] | None) -> list[str] | None:
+        """A loop passes each edge once, in driving order: an empty list or an edge named twice is a typo."""
+        if v is None:
+            return v
+        if not v:
+            raise ValueError("is empty: list the loop's edges in driving order, or leave loop_edges out")
+        dup = next((e for e in v if v.count(e) > 1), None)
+        if dup is not None:
+            raise ValueError(f"edge {dup!r} is listed twice (a loop passes each edge once)")
+        return v
 
     @field_validator("duration_s")
     @classmethod
@@ -377,10 +407,21 @@ class Scenario(_Frozen):
             raise ValueError(
                 f"duration_s: {self.duration_s} s is shorter than one step ({self.step_length_s} s)"
             )
+        if self.duration_s / self.step_length_s > MAX_STEPS:
+            raise ValueError(f"duration_s: {self.duration_s:g} s is {self.duration_s / self.step_length_s:.3g} steps "
+                             f"of {self.step_length_s} s, more than {MAX_STEPS} (a run's trace is kept in memory); "
+                             "shorten it or take a longer step")
         return self
 
     def with_overrides(self, **changes: object) -> Scenario:
         """A validated copy with top-level fields replaced (e.g. ``seed``, ``duration_s``)."""
+        from pydantic import ValidationError
+
+        from cosim.scenario.errors import validation_to_error
+
         data = self.model_dump()
         data.update(changes)
-        return Scenario.model_validate(data)
+        try:
+            return Scenario.model_validate(data)
+        except ValidationError as exc:  # e.g. --duration shorter than one step: one line naming the field
+            raise validation_to_error(self.source or self.name, exc) from None
