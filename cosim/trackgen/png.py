@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -20,18 +20,11 @@ def track_picture(track: Track, path: Path, title: str = "") -> Path:
 
     fig, ax = plt.subplots(figsize=(6.0, 6.0), dpi=110)
     draw_track(ax, track, color="black")
-    x0, y0, h0 = track.pose_at(0.0)
-    ax.annotate("", xy=(x0 + 25 * math.cos(h0), y0 + 25 * math.sin(h0)), xytext=(x0, y0),
-                arrowprops={"arrowstyle": "->", "color": "tab:red", "lw": 1.5})
+    _start_arrow(ax, track, "tab:red")
     r_min = 1.0 / float(np.abs(track.curvature).max())
     ax.set_title(title or f"{track.name}: {track.length:.0f} m, {track.lanes} x {track.lane_width:.2f} m, "
                  f"tightest R {r_min:.0f} m", fontsize=9)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return _save(fig, ax, path)
 
 
 def loop_picture(track: Track, path: Path, stop_s: tuple[float, ...] = ()) -> Path:
@@ -50,9 +43,7 @@ def loop_picture(track: Track, path: Path, stop_s: tuple[float, ...] = ()) -> Pa
             xy = np.asarray(lane.getShape())
             ax.plot(xy[:, 0], xy[:, 1], color="0.8", lw=1.0, zorder=0)
     draw_track(ax, track, color="black")
-    x0, y0, h0 = track.pose_at(0.0)
-    ax.annotate("", xy=(x0 + 25 * math.cos(h0), y0 + 25 * math.sin(h0)), xytext=(x0, y0),
-                arrowprops={"arrowstyle": "->", "color": "tab:blue", "lw": 1.5})
+    _start_arrow(ax, track, "tab:blue")
     for s in stop_s:
         x, y, h = track.pose_at(s)
         half = 0.5 * track.width_at(s)
@@ -62,6 +53,20 @@ def loop_picture(track: Track, path: Path, stop_s: tuple[float, ...] = ()) -> Pa
     ax.set_title(f"{track.name}: loop of {len(track.edges)} edges, {track.length:.0f} m, tightest R {r_min:.0f} m, "
                  f"{len(stop_s)} signalised stop lines (red)", fontsize=9)
     ax.set_aspect("equal")
+    return _save(fig, ax, path)
+
+
+def _start_arrow(ax: Any, track: Track, color: str) -> None:
+    """A 25 m arrow at the loop's start, in the direction of travel."""
+    x0, y0, h0 = track.pose_at(0.0)
+    ax.annotate("", xy=(x0 + 25 * math.cos(h0), y0 + 25 * math.sin(h0)), xytext=(x0, y0),
+                arrowprops={"arrowstyle": "->", "color": color, "lw": 1.5})
+
+
+def _save(fig: Any, ax: Any, path: Path) -> Path:
+    """Axis labels [m], the figure written to ``path`` and closed."""
+    import matplotlib.pyplot as plt
+
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     fig.tight_layout()
