@@ -177,7 +177,13 @@ def test_killed_batch_resumes_without_rerunning_or_losing_runs(tmp_path: Path, s
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "cosim.cli", "batch", SCN, "--controllers", "tracking", "--seeds", f"0-{N_KILLED - 1}",
            "--duration", "60", "--workers", "2", "--out", str(out), "--no-report", "--no-progress"]
-    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    # as from a terminal: SIGINT not ignored, even when this test runs in the background (`cmd &` in a
+    # non-interactive shell ignores SIGINT, and an ignored signal stays ignored across exec)
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    finally:
+        signal.signal(signal.SIGINT, old)
     deadline = time.monotonic() + 90
     try:
         while time.monotonic() < deadline:
