@@ -32,7 +32,7 @@ def rss():
     return proc.memory_info().rss
 
 scn = Scenario.model_validate({
-    "name": "long_dense", "track": "oval", "duration_s": 1.0e6,
+    "name": "long_dense", "track": "oval", "duration_s": 1.0e5,  # 1e6 steps: within the cap of 2e6 a run
     "traffic": {"count": 45, "speed_factor": 0.7},
     "ego": {"start_s_m": 100.0, "speed_mps": 12.0},
 })
